@@ -1,0 +1,24 @@
+# cpsdrive_add_catch_test(<name> LABEL <component> SOURCES <files...> [LIBS <targets...>])
+# Builds one Catch2 test program, registers each TEST_CASE with CTest and tags it with the
+# component label (hls, sim, rl, can, uml, firmware, hil, rtl) so `ctest -L hls` runs one part.
+function(cpsdrive_add_catch_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_LABEL)
+    message(FATAL_ERROR "cpsdrive_add_catch_test(${name}): LABEL is required")
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain ${ARG_LIBS})
+  cpsdrive_warnings(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${ARG_LABEL}/" PROPERTIES LABELS ${ARG_LABEL})
+endfunction()
+
+# cpsdrive_add_program_test(<name> LABEL <component> COMMAND <cmd...> [WILL_FAIL])
+# Registers a plain program (a C-simulation test bench, a checker script) as one CTest test.
+function(cpsdrive_add_program_test name)
+  cmake_parse_arguments(ARG "WILL_FAIL" "LABEL" "COMMAND" ${ARGN})
+  add_test(NAME "${ARG_LABEL}/${name}" COMMAND ${ARG_COMMAND})
+  set_tests_properties("${ARG_LABEL}/${name}" PROPERTIES LABELS ${ARG_LABEL})
+  if(ARG_WILL_FAIL)
+    set_tests_properties("${ARG_LABEL}/${name}" PROPERTIES WILL_FAIL TRUE)
+  endif()
+endfunction()

@@ -1,0 +1,40 @@
+// cpsdrive/hls/fixed.hpp - the fixed-point type the HLS kernel is written in.
+//
+// Role: one switch between cpsdrive's native bit-accurate type (default, no Xilinx headers
+// needed) and Xilinx's real ap_fixed (define CPSDRIVE_USE_AP_FIXED and put ap_fixed.h on
+// the include path; CMake does this when CPSDRIVE_AP_FIXED_INCLUDE_DIR is set).
+// Kernel code names types as `fixed<W, I, AP_RND_CONV, AP_SAT>` and reads or writes raw
+// words only through to_raw_bits()/from_raw_bits(), so it compiles unchanged on both.
+// Never depends on anything outside hls/.
+#pragma once
+
+#include <stdint.h>
+
+#ifdef CPSDRIVE_USE_AP_FIXED
+#include <ap_fixed.h>
+
+namespace cpsdrive::hls {
+
+template <int W, int I, ap_q_mode Q = AP_TRN, ap_o_mode O = AP_WRAP, int N = 0>
+using fixed = ::ap_fixed<W, I, Q, O, N>;
+
+// Two's-complement bits of x, sign-extended to 64 bits (W <= 64).
+template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>
+inline int64_t to_raw_bits(const ::ap_fixed<W, I, Q, O, N>& x) {
+  static_assert(W <= 64, "raw access is limited to 64-bit words");
+  return x.range(W - 1, 0).to_int64() << (64 - W) >> (64 - W);
+}
+
+// The value whose two's-complement bits are the low W bits of raw (no quantization).
+template <class T>
+inline T from_raw_bits(int64_t raw) {
+  T x;
+  x.range(T::width - 1, 0) = raw;
+  return x;
+}
+
+}  // namespace cpsdrive::hls
+
+#else
+#include "cpsdrive/hls/native_fixed.hpp"
+#endif

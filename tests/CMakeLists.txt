@@ -1,0 +1,2 @@
+# Catch2 suites per component and integration tests; every test carries a component label.
+add_subdirectory(hls)
