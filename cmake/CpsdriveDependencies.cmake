@@ -2,6 +2,7 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 if(CPSDRIVE_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
+  include(Catch)  # catch_discover_tests()
 endif()
 if(CPSDRIVE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -22,3 +22,14 @@ function(cpsdrive_add_program_test name)
     set_tests_properties("${ARG_LABEL}/${name}" PROPERTIES WILL_FAIL TRUE)
   endif()
 endfunction()
+
+# cpsdrive_add_expected_failure(<name> LABEL <component> REGEX <regex> COMMAND <cmd...>)
+# A test that passes only if COMMAND fails cleanly and prints something matching REGEX.
+function(cpsdrive_add_expected_failure name)
+  cmake_parse_arguments(ARG "" "LABEL;REGEX" "COMMAND" ${ARGN})
+  string(REPLACE ";" "\\;" cmd "${ARG_COMMAND}")
+  add_test(NAME "${ARG_LABEL}/${name}"
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" "-DEXPECT_REGEX=${ARG_REGEX}"
+                   -P ${PROJECT_SOURCE_DIR}/cmake/ExpectFailure.cmake)
+  set_tests_properties("${ARG_LABEL}/${name}" PROPERTIES LABELS ${ARG_LABEL})
+endfunction()

@@ -7,6 +7,9 @@ function(cpsdrive_warnings target)
   endif()
   target_compile_options(${target} ${scope} -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                               -Wno-sign-conversion)
+  # HLS kernel code labels its loops (for synthesis reports) and carries `#pragma HLS`
+  # directives: both are meaningful to Vitis HLS and unused by g++.
+  target_compile_options(${target} ${scope} -Wno-unused-label -Wno-unknown-pragmas)
   if(CPSDRIVE_WERROR)
     target_compile_options(${target} ${scope} -Werror)
   endif()

@@ -1,0 +1,116 @@
+// cpsdrive/golden/fixed_bridge.hpp - moving networks and states between the fixed-point
+// kernel's types and the float golden model, and a deterministic weight initialiser.
+//
+// Role: host-side glue for tests, the C-simulation test bench and training through the
+// kernel. The kernel itself never sees floats or heap memory.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "cpsdrive/golden/qnet_float.hpp"
+#include "cpsdrive/hls/qnet_forward.hpp"
+
+namespace cpsdrive::golden {
+
+template <class C>
+std::vector<unsigned> dims_of() {
+  return std::vector<unsigned>(C::dims, C::dims + C::n_layers + 1);
+}
+
+// The fixed-point network's weights as exact doubles (or rounded to float).
+template <class Scalar, class C, class T>
+qnet_float_params<Scalar> to_float_params(const hls::qnet_tensor<C, T>& net) {
+  auto p = qnet_float_params<Scalar>::zeros(dims_of<C>());
+  std::size_t l = 0, k = 0;
+  // for_each_param walks layers in order: weights row-major, then biases.
+  hls::for_each_param(net, [&](const T& v) {
+    const Eigen::Index n_w = p.w[l].size();
+    const Eigen::Index n_b = p.b[l].size();
+    const auto idx = static_cast<Eigen::Index>(k);
+    if (idx < n_w) {
+      p.w[l](idx / p.w[l].cols(), idx % p.w[l].cols()) = static_cast<Scalar>(v.to_double());
+    } else {
+      p.b[l][idx - n_w] = static_cast<Scalar>(v.to_double());
+    }
+    if (++k == static_cast<std::size_t>(n_w + n_b)) {
+      k = 0;
+      ++l;
+    }
+  });
+  return p;
+}
+
+// SplitMix64: a small, fully specified generator, so the same seed gives the same weights
+// and states on every platform (std:: distributions are not specified bit for bit).
+class splitmix64 {
+ public:
+  explicit splitmix64(std::uint64_t seed) : s_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  // Uniform in [0, 1) with 53 random bits.
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  std::uint32_t below(std::uint32_t n) { return static_cast<std::uint32_t>(uniform() * n); }
+
+ private:
+  std::uint64_t s_;
+};
+
+template <class C, unsigned L>
+void init_layers(hls::qnet_params<C>& net, splitmix64& rng) {
+  if constexpr (L < C::n_layers) {
+    auto& lay = hls::layer<L>(net);
+    const double bound = std::sqrt(6.0 / C::dims[L]);
+    for (unsigned o = 0; o < C::dims[L + 1]; ++o) {
+      for (unsigned i = 0; i < C::dims[L]; ++i) lay.w[o][i] = rng.uniform(-bound, bound);
+      lay.b[o] = 0.0;
+    }
+    init_layers<C, L + 1>(net, rng);
+  }
+}
+
+// He-uniform initialisation (bound sqrt(6 / n_in)) of the weights, zero biases, quantized to
+// the kernel's weight type: a ReLU network's usual start.
+template <class C>
+void init_he_uniform(hls::qnet_params<C>& net, std::uint64_t seed) {
+  splitmix64 rng(seed);
+  init_layers<C, 0>(net, rng);
+}
+
+// The largest and smallest values of a fixed-point type.
+template <class T>
+T largest() {
+  return hls::from_raw_bits<T>(static_cast<std::int64_t>((std::uint64_t(1) << (T::width - 1)) - 1));
+}
+template <class T>
+T smallest() {
+  return hls::from_raw_bits<T>(-static_cast<std::int64_t>(std::uint64_t(1) << (T::width - 1)));
+}
+
+// A float state quantized to the kernel's input type. Non-finite features are defined:
+// NaN becomes 0 and +-inf saturates (the input type saturates); returns how many features
+// were not finite, so callers can flag a faulty sensor instead of acting on garbage.
+template <class C>
+unsigned quantize_state(const float* x, typename C::in_t out[C::dims[0]]) {
+  unsigned n_bad = 0;
+  for (unsigned i = 0; i < C::dims[0]; ++i) {
+    if (std::isnan(x[i])) {
+      out[i] = 0;
+      ++n_bad;
+    } else if (std::isinf(x[i])) {
+      out[i] = x[i] > 0 ? largest<typename C::in_t>() : smallest<typename C::in_t>();
+      ++n_bad;
+    } else {
+      out[i] = static_cast<double>(x[i]);
+    }
+  }
+  return n_bad;
+}
+
+}  // namespace cpsdrive::golden

@@ -1,0 +1,209 @@
+// cpsdrive/hls/ddqn_train.hpp - one Double-DQN training step on a batch of transitions.
+//
+// Role: the learning half of the paper's Algorithm 1, in fixed point:
+//   for each transition (s, a, r, s', done) of the batch:
+//     a* = argmax_a' Q_online(s', a')                       (online net selects)
+//     y  = r + gamma * (1 - done) * Q_target(s', a*)       (target net evaluates)
+//     e  = Q_online(s, a) - y;  L = Huber(e) or e^2/2
+//   g = mean over the batch of dL/dtheta; v <- mu v + g; theta <- theta - lr v
+// plus the soft target update theta' <- phi theta' + (1 - phi) theta.
+// Never depends on anything outside hls/.
+#pragma once
+
+#include <stdint.h>
+
+#include "cpsdrive/hls/ddqn_status.hpp"
+#include "cpsdrive/hls/qnet_forward.hpp"
+#include "cpsdrive/hls/td_loss.hpp"
+
+namespace cpsdrive::hls {
+
+// Everything the accelerator keeps between operations.
+template <class C>
+struct ddqn_core {
+  qnet_params<C> online;
+  qnet_params<C> target;
+  qnet_tensor<C, typename C::vel_t> velocity;  // SGD momentum buffer
+};
+
+template <class C>
+struct ddqn_hyper {
+  typename C::hyper_t lr;        // learning rate
+  typename C::hyper_t momentum;  // SGD momentum mu
+  typename C::hyper_t gamma;     // discount factor
+};
+
+// A batch of transitions as the accelerator's input buffers hold them.
+template <class C>
+struct ddqn_batch {
+  typename C::in_t state[C::max_batch][C::dims[0]];
+  typename C::in_t next_state[C::max_batch][C::dims[0]];
+  uint32_t action[C::max_batch];
+  typename C::reward_t reward[C::max_batch];
+  uint8_t done[C::max_batch];  // nonzero: s' is terminal, no bootstrap
+};
+
+template <class C>
+struct ddqn_train_report {
+  uint32_t status;          // ddqn_status
+  uint32_t n_used;          // transitions that contributed to the step
+  uint32_t n_skipped;       // transitions refused (action index out of range)
+  typename C::loss_t loss;  // mean TD loss over the used transitions (before the step)
+};
+
+// The Double-DQN target y for one transition.
+template <class C>
+typename C::q_t ddqn_target(const qnet_params<C>& online, const qnet_params<C>& target,
+                            const typename C::in_t next_state[C::dims[0]],
+                            const typename C::reward_t& reward, bool done,
+                            const typename C::hyper_t& gamma) {
+  using q_t = typename C::q_t;
+  constexpr unsigned n_actions = C::dims[C::n_layers];
+  if (done) return q_t(reward);
+  q_t q_online[n_actions];
+  q_t q_target[n_actions];
+  const uint32_t a_star = qnet_infer<C>(online, next_state, q_online);
+  (void)qnet_infer<C>(target, next_state, q_target);
+  return q_t(reward + gamma * q_target[a_star]);
+}
+
+// Back-propagate from layer L down to layer 0, accumulating gradients.
+template <class C, unsigned L>
+void qnet_backward_layers(const qnet_params<C>& net, const typename C::in_t state[C::dims[0]],
+                          qnet_activations<C>& acts, const typename C::delta_t dout[C::dims[L + 1]],
+                          qnet_tensor<C, typename C::grad_t>& grads) {
+  typename C::delta_t din[C::dims[L]];
+  if constexpr (L == 0) {
+    const bool input_mask[C::dims[0]] = {};  // the network input has no ReLU below it
+    dense_backward<C, 0>(layer<0>(net), state, input_mask, dout, layer<0>(grads), din);
+  } else {
+    dense_backward<C, L>(layer<L>(net), layer_out<L - 1>(acts), layer_active<L - 1>(acts), dout,
+                         layer<L>(grads), din);
+    qnet_backward_layers<C, L - 1>(net, state, acts, din, grads);
+  }
+}
+
+// 1/n for n = 1..max_batch as a ROM computed at compile time (no divider in hardware),
+// rounded to nearest in the hyper_t format.
+template <class C>
+struct reciprocal_rom {
+  static constexpr int frac_bits = C::hyper_t::width - C::hyper_t::iwidth;
+  int64_t raw[C::max_batch + 1];
+  constexpr reciprocal_rom() : raw() {
+    for (unsigned k = 1; k <= C::max_batch; ++k) {
+      raw[k] = ((int64_t(1) << frac_bits) + int64_t(k / 2)) / int64_t(k);
+    }
+  }
+};
+
+template <class C>
+typename C::hyper_t reciprocal_of_count(uint32_t n) {
+  static constexpr reciprocal_rom<C> rom{};
+  return from_raw_bits<typename C::hyper_t>(rom.raw[n <= C::max_batch ? n : 0]);
+}
+
+// SGD with momentum on every parameter: v <- mu v + g; theta <- theta - lr v.
+template <class C>
+void sgd_momentum_step(ddqn_core<C>& core, const qnet_tensor<C, typename C::grad_t>& grads,
+                       const ddqn_hyper<C>& h) {
+  using vel_t = typename C::vel_t;
+  using w_t = typename C::w_t;
+  using grad_t = typename C::grad_t;
+  for_each_pair(core.velocity, grads,
+                [&h](vel_t& v, const grad_t& g) { v = h.momentum * v + g; });
+  for_each_pair(core.online, core.velocity,
+                [&h](w_t& w, const vel_t& v) { w = w - h.lr * v; });
+}
+
+// The soft target update of the paper's Algorithm 1: target <- phi target + (1 - phi) online.
+template <class C>
+void ddqn_soft_update(ddqn_core<C>& core, const typename C::hyper_t& phi) {
+  using w_t = typename C::w_t;
+  using hyper_t = typename C::hyper_t;
+  const hyper_t one_minus_phi = hyper_t(1) - phi;
+  for_each_pair(core.target, core.online, [&](w_t& t, const w_t& o) {
+    t = phi * t + one_minus_phi * o;  // both products exact, quantized once
+  });
+}
+
+// The batch-mean gradient of the TD loss with respect to the online weights (the targets y
+// are held constant, as in DQN), into `grads`. Transitions whose action index is out of
+// range are skipped and counted; the mean is over the transitions used. Reports the mean
+// loss. Nothing but `grads` is written.
+template <class C>
+ddqn_train_report<C> ddqn_gradients(const ddqn_core<C>& core,
+                                    const typename C::in_t state[C::max_batch][C::dims[0]],
+                                    const typename C::in_t next_state[C::max_batch][C::dims[0]],
+                                    const uint32_t action[C::max_batch],
+                                    const typename C::reward_t reward[C::max_batch],
+                                    const uint8_t done[C::max_batch], uint32_t batch_size,
+                                    const typename C::hyper_t& gamma,
+                                    qnet_tensor<C, typename C::grad_t>& grads) {
+  using q_t = typename C::q_t;
+  using delta_t = typename C::delta_t;
+  using loss_t = typename C::loss_t;
+  constexpr unsigned n_actions = C::dims[C::n_layers];
+  ddqn_train_report<C> rep{DDQN_ST_OK, 0, 0, loss_t()};
+  clear(grads);
+  if (batch_size == 0 || batch_size > C::max_batch) {
+    rep.status = DDQN_ST_BAD_BATCH;
+    return rep;
+  }
+CountValid:
+  for (uint32_t n = 0; n < C::max_batch; ++n) {
+    if (n < batch_size && action[n] < n_actions) ++rep.n_used;
+  }
+  rep.n_skipped = batch_size - rep.n_used;
+  if (rep.n_used == 0) {
+    rep.status = DDQN_ST_NO_VALID_SAMPLE;
+    return rep;
+  }
+  const typename C::hyper_t inv_n = reciprocal_of_count<C>(rep.n_used);
+  typename C::acc_t loss_sum = 0;
+Samples:
+  for (uint32_t n = 0; n < C::max_batch; ++n) {
+    if (n >= batch_size || action[n] >= n_actions) continue;
+    const uint32_t a = action[n];
+    const q_t y = ddqn_target<C>(core.online, core.target, next_state[n], reward[n], done[n] != 0, gamma);
+    qnet_activations<C> acts;
+    qnet_forward_layers<C>(core.online, state[n], acts);
+    const q_t q_sa = qnet_q_values<C>(acts)[a];
+    const auto e = q_sa - y;
+    loss_sum += td_loss_value<C>(e);
+    const delta_t dq_a = td_loss_grad<C>(e) * inv_n;
+    delta_t dq[n_actions];
+  OutputError:
+    for (unsigned k = 0; k < n_actions; ++k) dq[k] = k == a ? dq_a : delta_t();
+    qnet_backward_layers<C, C::n_layers - 1>(core.online, state[n], acts, dq, grads);
+  }
+  rep.loss = loss_sum * inv_n;
+  if (rep.n_skipped != 0) rep.status = DDQN_ST_ACTION_SKIPPED;
+  return rep;
+}
+
+// One training step: gradients, then SGD with momentum. A batch with no valid transition
+// (or a bad size) changes nothing.
+template <class C>
+ddqn_train_report<C> ddqn_train_step(ddqn_core<C>& core,
+                                     const typename C::in_t state[C::max_batch][C::dims[0]],
+                                     const typename C::in_t next_state[C::max_batch][C::dims[0]],
+                                     const uint32_t action[C::max_batch],
+                                     const typename C::reward_t reward[C::max_batch],
+                                     const uint8_t done[C::max_batch], uint32_t batch_size,
+                                     const ddqn_hyper<C>& h) {
+  qnet_tensor<C, typename C::grad_t> grads;
+  const ddqn_train_report<C> rep =
+      ddqn_gradients<C>(core, state, next_state, action, reward, done, batch_size, h.gamma, grads);
+  if (rep.status == DDQN_ST_OK || rep.status == DDQN_ST_ACTION_SKIPPED) sgd_momentum_step(core, grads, h);
+  return rep;
+}
+
+// The same step on a batch held in one struct (host-side convenience).
+template <class C>
+ddqn_train_report<C> ddqn_train_step(ddqn_core<C>& core, const ddqn_batch<C>& batch,
+                                     uint32_t batch_size, const ddqn_hyper<C>& h) {
+  return ddqn_train_step<C>(core, batch.state, batch.next_state, batch.action, batch.reward,
+                            batch.done, batch_size, h);
+}
+
+}  // namespace cpsdrive::hls

@@ -1,0 +1,79 @@
+// ddqn_top.cpp - the accelerator's top function: interface pragmas and operation dispatch
+// only; the work is in the kernel headers. This file is what Vitis HLS synthesizes
+// (hls/vitis/run_hls.tcl) and what the synthesizability check compiles.
+#include "cpsdrive/hls/ddqn_top.hpp"
+
+void ddqn_top(uint32_t op, uint32_t batch_size, ddqn_hyper_t lr, ddqn_hyper_t momentum,
+              ddqn_hyper_t gamma, ddqn_hyper_t phi, const ddqn_in_t state[DDQN_MAX_BATCH][DDQN_N_IN],
+              const ddqn_in_t next_state[DDQN_MAX_BATCH][DDQN_N_IN],
+              const uint32_t action[DDQN_MAX_BATCH], const ddqn_reward_t reward[DDQN_MAX_BATCH],
+              const uint8_t done[DDQN_MAX_BATCH], int32_t weight_image[DDQN_IMAGE_WORDS],
+              uint32_t weight_words, ddqn_q_t q_out[DDQN_N_ACTIONS], uint32_t* action_out,
+              uint32_t* status_out, ddqn_loss_t* loss_out, uint32_t* used_out) {
+#pragma HLS INTERFACE mode = s_axilite port = return bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = op bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = batch_size bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = lr bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = momentum bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = gamma bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = phi bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = weight_words bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = q_out bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = action_out bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = status_out bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = loss_out bundle = control
+#pragma HLS INTERFACE mode = s_axilite port = used_out bundle = control
+#pragma HLS INTERFACE mode = bram port = state storage_type = ram_1p
+#pragma HLS INTERFACE mode = bram port = next_state storage_type = ram_1p
+#pragma HLS INTERFACE mode = bram port = action storage_type = ram_1p
+#pragma HLS INTERFACE mode = bram port = reward storage_type = ram_1p
+#pragma HLS INTERFACE mode = bram port = done storage_type = ram_1p
+#pragma HLS INTERFACE mode = m_axi port = weight_image offset = slave bundle = gmem depth = DDQN_IMAGE_WORDS
+#pragma HLS INTERFACE mode = s_axilite port = weight_image bundle = control
+
+  using namespace cpsdrive::hls;
+
+  // The network state persists in the accelerator between calls (BRAM in hardware).
+  static ddqn_core<top_config> core;
+
+  uint32_t status = DDQN_ST_OK;
+  switch (op) {
+    case DDQN_OP_INFER: {
+      top_config::q_t q[top_n_actions];
+      const uint32_t a = qnet_infer<top_config>(core.online, state[0], q);
+    CopyOut:
+      for (unsigned k = 0; k < top_n_actions; ++k) q_out[k] = q[k];
+      *action_out = a;
+      break;
+    }
+    case DDQN_OP_TRAIN: {
+      const ddqn_hyper<top_config> h{lr, momentum, gamma};
+      const ddqn_train_report<top_config> rep = ddqn_train_step<top_config>(
+          core, state, next_state, action, reward, done, batch_size, h);
+      status = rep.status;
+      *loss_out = rep.loss;
+      *used_out = rep.n_used;
+      break;
+    }
+    case DDQN_OP_SOFT_UPDATE:
+      ddqn_soft_update(core, phi);
+      break;
+    case DDQN_OP_LOAD_WEIGHTS:
+      status = load_weight_image<top_config>(core, weight_image, weight_words);
+      break;
+    case DDQN_OP_STORE_WEIGHTS:
+      if (weight_words != top_image_words) {
+        status = DDQN_ST_BAD_LENGTH;
+      } else {
+        (void)store_weight_image<top_config>(core.online, weight_image);
+      }
+      break;
+    case DDQN_OP_SYNC_TARGET:
+      ddqn_soft_update(core, top_config::hyper_t(0));
+      break;
+    default:
+      status = DDQN_ST_BAD_OP;
+      break;
+  }
+  *status_out = status;
+}

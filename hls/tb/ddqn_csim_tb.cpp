@@ -1,0 +1,251 @@
+// ddqn_csim_tb.cpp - the Vitis-style C-simulation test bench of the DDQN accelerator.
+//
+// Drives the top function ddqn_top() exactly as the firmware will (load a weight image,
+// infer, train, soft-update) and compares every result with the float golden model. Prints a
+// short report with the worst mismatches and returns 0 only if every check passes, so
+// `csim_design` in Vitis HLS and CTest judge it the same way.
+//
+// Options: --states N (default 10000)  --seed S  --perturb-golden INDEX:DELTA (adds DELTA to
+// golden Q-value INDEX, to prove the comparison bites)  --quiet
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "cpsdrive/golden/ddqn_float.hpp"
+#include "cpsdrive/golden/error_bound.hpp"
+#include "cpsdrive/golden/fixed_bridge.hpp"
+#include "cpsdrive/hls/ddqn_top.hpp"
+#include "cpsdrive/hls/fpga_estimate.hpp"
+
+namespace {
+
+using namespace cpsdrive;
+using C = hls::top_config;
+using golden_net = golden::qnet_float<float>;
+
+struct options {
+  unsigned n_states = 10000;
+  std::uint64_t seed = 2025;
+  long perturb_index = -1;
+  double perturb_delta = 0.0;
+  bool quiet = false;
+};
+
+[[noreturn]] void usage_error(const std::string& msg) {
+  std::fprintf(stderr, "cpsdrive-hls-csim: %s\n", msg.c_str());
+  std::fprintf(stderr, "usage: cpsdrive-hls-csim [--states N] [--seed S] [--perturb-golden INDEX:DELTA] [--quiet]\n");
+  std::exit(2);
+}
+
+unsigned long parse_unsigned(const char* flag, const char* text) {
+  char* end = nullptr;
+  const unsigned long v = std::strtoul(text, &end, 10);
+  if (end == text || *end != '\0') usage_error(std::string(flag) + " expects a whole number, got '" + text + "'");
+  return v;
+}
+
+options parse(int argc, char** argv) {
+  options o;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    auto value = [&]() -> const char* {
+      if (k + 1 >= argc) usage_error(a + " needs a value");
+      return argv[++k];
+    };
+    if (a == "--states") {
+      o.n_states = static_cast<unsigned>(parse_unsigned("--states", value()));
+      if (o.n_states == 0) usage_error("--states must be at least 1");
+    } else if (a == "--seed") {
+      o.seed = parse_unsigned("--seed", value());
+    } else if (a == "--perturb-golden") {
+      const std::string v = value();
+      const auto colon = v.find(':');
+      if (colon == std::string::npos) usage_error("--perturb-golden expects INDEX:DELTA, got '" + v + "'");
+      o.perturb_index = static_cast<long>(parse_unsigned("--perturb-golden", v.substr(0, colon).c_str()));
+      char* end = nullptr;
+      o.perturb_delta = std::strtod(v.c_str() + colon + 1, &end);
+      if (*end != '\0') usage_error("--perturb-golden DELTA is not a number in '" + v + "'");
+    } else if (a == "--quiet") {
+      o.quiet = true;
+    } else {
+      usage_error("unknown option '" + a + "'");
+    }
+  }
+  return o;
+}
+
+// The accelerator as the firmware sees it: buffers plus one call per operation.
+struct accelerator {
+  ddqn_in_t state[DDQN_MAX_BATCH][DDQN_N_IN] = {};
+  ddqn_in_t next_state[DDQN_MAX_BATCH][DDQN_N_IN] = {};
+  std::uint32_t action[DDQN_MAX_BATCH] = {};
+  ddqn_reward_t reward[DDQN_MAX_BATCH] = {};
+  std::uint8_t done[DDQN_MAX_BATCH] = {};
+  std::vector<std::int32_t> image = std::vector<std::int32_t>(DDQN_IMAGE_WORDS);
+  ddqn_q_t q[DDQN_N_ACTIONS] = {};
+  std::uint32_t greedy = 0, status = 0, used = 0;
+  ddqn_loss_t loss = 0;
+
+  void run(std::uint32_t op, std::uint32_t batch_size = 0, double lr = 0, double mu = 0,
+                    double gamma = 0, double phi = 0, std::uint32_t words = DDQN_IMAGE_WORDS) {
+    ddqn_top(op, batch_size, lr, mu, gamma, phi, state, next_state, action, reward, done, image.data(), words, q,
+             &greedy, &status, &loss, &used);
+  }
+};
+
+struct check_log {
+  int failures = 0;
+  bool quiet = false;
+  void check(bool ok, const char* what, const std::string& detail) {
+    if (!ok) ++failures;
+    if (!ok || !quiet) std::printf("  [%s] %-44s %s\n", ok ? "PASS" : "FAIL", what, detail.c_str());
+  }
+};
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+
+void random_state(golden::splitmix64& rng, ddqn_in_t out[DDQN_N_IN], golden_net::vector& ref) {
+  ref.resize(DDQN_N_IN);
+  for (unsigned i = 0; i < DDQN_N_IN; ++i) {
+    out[i] = rng.uniform(-1.0, 1.0);
+    ref[i] = static_cast<float>(out[i].to_double());  // the golden model sees the same input
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const options opt = parse(argc, argv);
+  check_log log{0, opt.quiet};
+  std::printf("cpsdrive DDQN accelerator C-simulation (network %u-%u-%u-%u, seed %llu)\n", C::dims[0], C::dims[1],
+              C::dims[2], C::dims[3], static_cast<unsigned long long>(opt.seed));
+
+  // 1. Load a weight image the way the firmware does.
+  hls::ddqn_core<C> host{};
+  golden::init_he_uniform<C>(host.online, opt.seed);
+  accelerator acc;
+  hls::store_weight_image<C>(host.online, acc.image.data());
+  acc.run(hls::DDQN_OP_LOAD_WEIGHTS);
+  log.check(acc.status == hls::DDQN_ST_OK, "load weight image", hls::ddqn_status_name(acc.status));
+  golden::ddqn_float<float> ref(golden::to_float_params<float>(host.online));
+  const double bound = golden::q_error_bound<C>(host.online);
+
+  // 2. Forward pass against the golden model over many random states.
+  golden::splitmix64 rng(opt.seed ^ 0x5EEDu);
+  double max_err = 0.0, sum_err = 0.0;
+  unsigned agree = 0, worst_state = 0;
+  golden_net::vector x;
+  for (unsigned n = 0; n < opt.n_states; ++n) {
+    random_state(rng, acc.state[0], x);
+    acc.run(hls::DDQN_OP_INFER);
+    golden_net::vector q_ref = ref.online().forward(x);
+    for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k) {
+      if (static_cast<long>(n * DDQN_N_ACTIONS + k) == opt.perturb_index) q_ref[k] += static_cast<float>(opt.perturb_delta);
+      const double err = std::fabs(acc.q[k].to_double() - q_ref[k]);
+      sum_err += err;
+      if (err > max_err) {
+        max_err = err;
+        worst_state = n;
+      }
+    }
+    agree += (golden::argmax(q_ref) == acc.greedy) ? 1u : 0u;
+  }
+  const double agreement = static_cast<double>(agree) / opt.n_states;
+  log.check(max_err <= bound, "forward: max |Q - Q_float|",
+            fmt("%.6f (bound %.4f, worst state %.0f)", max_err, bound, worst_state));
+  std::printf("         mean |Q - Q_float| %.6f over %u states x %u actions\n", sum_err / (opt.n_states * DDQN_N_ACTIONS),
+              opt.n_states, DDQN_N_ACTIONS);
+  log.check(agreement >= 0.99, "forward: argmax agreement", fmt("%.4f%% (need >= 99%%)", 100.0 * agreement));
+
+  // 3. One training step and a soft update on a random batch, against the golden model.
+  const unsigned batch = 32;
+  std::vector<golden::float_transition<float>> fb(batch);
+  for (unsigned n = 0; n < batch; ++n) {
+    random_state(rng, acc.state[n], fb[n].state);
+    random_state(rng, acc.next_state[n], fb[n].next_state);
+    acc.action[n] = rng.below(DDQN_N_ACTIONS);
+    acc.reward[n] = rng.uniform(-1.0, 1.0);
+    acc.done[n] = rng.below(8) == 0 ? 1 : 0;
+    fb[n].action = acc.action[n];
+    fb[n].reward = static_cast<float>(acc.reward[n].to_double());
+    fb[n].done = acc.done[n] != 0;
+  }
+  const double lr = 0.01, mu = 0.9, gamma = 0.99, phi = 0.9;
+  golden::float_hyper<float> fh{static_cast<float>(lr), static_cast<float>(mu), static_cast<float>(gamma), C::huber_loss};
+  acc.run(hls::DDQN_OP_TRAIN, batch, lr, mu, gamma);
+  log.check(acc.status == hls::DDQN_ST_OK && acc.used == batch, "train: status and transitions used",
+            fmt("status %.0f, used %.0f of %.0f", acc.status, acc.used, batch));
+  const float ref_loss = ref.train_step(fb, fh).loss;
+  log.check(std::fabs(acc.loss.to_double() - ref_loss) <= 1e-3 * std::max(1.0, static_cast<double>(ref_loss)),
+            "train: mean TD loss", fmt("%.6f vs float %.6f", acc.loss.to_double(), ref_loss));
+  acc.run(hls::DDQN_OP_SOFT_UPDATE, 0, 0, 0, 0, phi);
+  ref.soft_update(static_cast<float>(phi));
+  // Compare the stepped weights through the image the accelerator stores.
+  acc.run(hls::DDQN_OP_STORE_WEIGHTS);
+  log.check(acc.status == hls::DDQN_ST_OK, "store weight image", hls::ddqn_status_name(acc.status));
+  hls::ddqn_core<C> stepped{};
+  hls::load_weight_image<C>(stepped, acc.image.data(), DDQN_IMAGE_WORDS);
+  const auto fixed_w = golden::to_float_params<double>(stepped.online);
+  const auto& float_w = ref.online().weights();
+  // The two updates (stepped - start) agree up to the kernel's rounding and, rarely, a
+  // sample whose greedy next action or ReLU boundary falls differently in fixed point: judge
+  // them by the relative size of their difference, and show the worst single weight.
+  double diff2 = 0.0, step2 = 0.0, max_w_err = 0.0;
+  const auto start_w = golden::to_float_params<double>(host.online);
+  for (std::size_t l = 0; l < fixed_w.n_layers(); ++l) {
+    const Eigen::MatrixXd dw_fx = fixed_w.w[l] - start_w.w[l], dw_fl = float_w.w[l].cast<double>() - start_w.w[l];
+    const Eigen::VectorXd db_fx = fixed_w.b[l] - start_w.b[l], db_fl = float_w.b[l].cast<double>() - start_w.b[l];
+    diff2 += (dw_fx - dw_fl).squaredNorm() + (db_fx - db_fl).squaredNorm();
+    step2 += dw_fl.squaredNorm() + db_fl.squaredNorm();
+    max_w_err = std::max({max_w_err, (dw_fx - dw_fl).cwiseAbs().maxCoeff(), (db_fx - db_fl).cwiseAbs().maxCoeff()});
+  }
+  const double rel_update_err = std::sqrt(diff2 / step2);
+  log.check(rel_update_err <= 0.05, "train: update vs float update",
+            fmt("relative L2 difference %.4f (need <= 0.05), worst weight %.3g", rel_update_err, max_w_err));
+  // The accelerator's forward pass on its trained weights, against the float model holding
+  // exactly those weights.
+  golden_net after(golden::to_float_params<float>(stepped.online));
+  golden_net::vector xs;
+  random_state(rng, acc.state[0], xs);
+  acc.run(hls::DDQN_OP_INFER);
+  const golden_net::vector q_after = after.forward(xs);
+  double max_after = 0.0;
+  for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k) max_after = std::max(max_after, std::fabs(acc.q[k].to_double() - q_after[k]));
+  log.check(max_after <= golden::q_error_bound<C>(stepped.online), "forward after training step", fmt("max |Q - Q_float| %.6f", max_after));
+
+  // 4. Defined behaviour on bad input: the accelerator refuses and keeps its state.
+  acc.run(hls::DDQN_OP_COUNT);
+  log.check(acc.status == hls::DDQN_ST_BAD_OP, "bad op code refused", hls::ddqn_status_name(acc.status));
+  acc.run(hls::DDQN_OP_TRAIN, DDQN_MAX_BATCH + 1, lr, mu, gamma);
+  log.check(acc.status == hls::DDQN_ST_BAD_BATCH, "oversized batch refused", hls::ddqn_status_name(acc.status));
+  hls::store_weight_image<C>(host.online, acc.image.data());
+  acc.image[10] ^= 0x40;
+  acc.run(hls::DDQN_OP_LOAD_WEIGHTS);
+  log.check(acc.status == hls::DDQN_ST_BAD_CHECKSUM, "corrupt weight image refused", hls::ddqn_status_name(acc.status));
+  acc.run(hls::DDQN_OP_LOAD_WEIGHTS, 0, 0, 0, 0, 0, DDQN_IMAGE_WORDS - 1);
+  log.check(acc.status == hls::DDQN_ST_BAD_LENGTH, "short weight image refused", hls::ddqn_status_name(acc.status));
+  acc.run(hls::DDQN_OP_INFER);
+  double max_kept = 0.0;
+  for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k) max_kept = std::max(max_kept, std::fabs(acc.q[k].to_double() - q_after[k]));
+  log.check(max_kept <= golden::q_error_bound<C>(stepped.online), "weights kept after refused loads", fmt("max |Q - Q_float| %.6f", max_kept));
+
+  // 5. The analytic FPGA estimate of this configuration.
+  using E = hls::fpga_estimate<C>;
+  std::printf("  analytic estimate at %.0f MHz (not a synthesis report): inference %u cycles = %.3f us; "
+              "train step (batch 32) %u cycles = %.1f us; DSP %u (inference %u); BRAM18 %u; LUTRAM %u kbit\n",
+              hls::fpga_target::clock_mhz, E::inference_cycles(), E::cycles_to_us(E::inference_cycles()),
+              E::train_step_cycles(32), E::cycles_to_us(E::train_step_cycles(32)), E::total_dsp(), E::forward_dsp(),
+              E::total_bram18(), E::lutram_bits() / 1000);
+
+  std::printf("%s: %d check(s) failed\n", log.failures == 0 ? "PASS" : "FAIL", log.failures);
+  return log.failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages cpsdrive needs, only those missing. Safe to run again.
+# Runs apt-get as root (directly, or through sudo when it is there).
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ make          # build
+  libeigen3-dev                       # float golden model
+  libboost-dev                        # Boost.Asio (host side)
+  catch2                              # unit tests (Catch2 v2)
+  libbenchmark-dev                    # Google Benchmark
+  python3                             # synthesizability checker, report scripts
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+as_root=()
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then
+    as_root=(sudo)
+  else
+    echo "install-deps: missing packages (${missing[*]}) and not root; run as root" >&2
+    exit 1
+  fi
+fi
+
+echo "install-deps: installing ${missing[*]}"
+"${as_root[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
