@@ -27,7 +27,7 @@ endfunction()
 # A test that passes only if COMMAND fails cleanly and prints something matching REGEX.
 function(cpsdrive_add_expected_failure name)
   cmake_parse_arguments(ARG "" "LABEL;REGEX" "COMMAND" ${ARGN})
-  string(REPLACE ";" "\\;" cmd "${ARG_COMMAND}")
+  string(REPLACE ";" "@@" cmd "${ARG_COMMAND}")  # a list cannot cross -D intact
   add_test(NAME "${ARG_LABEL}/${name}"
            COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" "-DEXPECT_REGEX=${ARG_REGEX}"
                    -P ${PROJECT_SOURCE_DIR}/cmake/ExpectFailure.cmake)

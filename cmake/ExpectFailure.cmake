@@ -1,9 +1,10 @@
-# cmake -DCMD="prog;arg;..." -DEXPECT_REGEX="..." -P ExpectFailure.cmake
+# cmake -DCMD="prog@@arg@@..." -DEXPECT_REGEX="..." -P ExpectFailure.cmake
 # Passes only when the command exits non-zero (but does not crash on a signal) AND its output
 # matches EXPECT_REGEX, so a check that must fail cannot pass by failing for another reason.
 if(NOT DEFINED CMD OR NOT DEFINED EXPECT_REGEX)
   message(FATAL_ERROR "ExpectFailure.cmake needs -DCMD=... and -DEXPECT_REGEX=...")
 endif()
+string(REPLACE "@@" ";" CMD "${CMD}")
 execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(rc EQUAL 0)

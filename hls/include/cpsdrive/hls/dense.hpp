@@ -9,6 +9,7 @@
 // products per row; the weight rows are partitioned to feed them in one cycle.
 #pragma once
 
+#include "cpsdrive/hls/adder_tree.hpp"
 #include "cpsdrive/hls/qnet_config.hpp"
 #include "cpsdrive/hls/qnet_storage.hpp"
 
@@ -20,7 +21,6 @@ void dense_forward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1
                    typename layer_dims<C, L>::out_t y[C::dims[L + 1]], bool active[C::dims[L + 1]]) {
   using D = layer_dims<C, L>;
   using acc_t = typename C::acc_t;
-  using out_t = typename D::out_t;
   constexpr unsigned reuse = C::reuse;
   constexpr unsigned n_mult = (D::n_in + reuse - 1) / reuse;
   (void)n_mult;
@@ -29,16 +29,17 @@ void dense_forward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1
 ForwardRows:
   for (unsigned o = 0; o < D::n_out; ++o) {
 #pragma HLS PIPELINE II = reuse
-    acc_t acc = p.b[o];
-  ForwardCols:
-    for (unsigned i = 0; i < D::n_in; ++i) {
-      acc += p.w[o][i] * x[i];  // exact: acc_t holds every product bit (see qnet_config)
-    }
+    // ForwardCols: n_in full-precision products summed by an exact adder tree; acc_t holds
+    // every bit of the bias plus that sum (see qnet_config), so the row is exact.
+    const acc_t acc = p.b[o] + tree_dot<D::n_in>(p.w[o], x);
     active[o] = acc > acc_t();
     if constexpr (D::is_output) {
       y[o] = acc;  // linear Q-value output, quantized once
     } else {
-      y[o] = active[o] ? out_t(acc) : out_t();  // ReLU, quantized once
+      // ReLU, then one quantization. Selecting the accumulator (rather than the result)
+      // keeps the C-simulation free of a data-dependent branch per neuron.
+      const acc_t relu = active[o] ? acc : acc_t();
+      y[o] = relu;
     }
   }
 }
@@ -70,11 +71,11 @@ GradRows:
   ErrorCols:
     for (unsigned i = 0; i < D::n_in; ++i) {
 #pragma HLS PIPELINE II = 1
-      bacc_t sum = bacc_t();
+      decltype(p.w[0][0] * dout[0]) prod[D::n_out];
+#pragma HLS ARRAY_PARTITION variable = prod complete
     ErrorRows:
-      for (unsigned o = 0; o < D::n_out; ++o) {
-        sum += p.w[o][i] * dout[o];
-      }
+      for (unsigned o = 0; o < D::n_out; ++o) prod[o] = p.w[o][i] * dout[o];
+      const bacc_t sum = tree_sum<D::n_out>(prod);
       din[i] = x_active[i] ? delta_t(sum) : delta_t();  // ReLU derivative of the layer below
     }
   } else {
