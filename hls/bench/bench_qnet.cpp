@@ -26,8 +26,7 @@ struct fixture {
   std::vector<Eigen::VectorXf> fstates;
 
   fixture() {
-    golden::init_he_uniform<C>(core.online, 1);
-    core.target = core.online;
+    golden::init_core<C>(core, 1);
     golden::splitmix64 rng(2);
     for (unsigned n = 0; n < n_bench_states; ++n) {
       Eigen::VectorXf x(n_in);

@@ -65,7 +65,7 @@ void ddqn_top(uint32_t op, uint32_t batch_size, ddqn_hyper_t lr, ddqn_hyper_t mo
       if (weight_words != top_image_words) {
         status = DDQN_ST_BAD_LENGTH;
       } else {
-        (void)store_weight_image<top_config>(core.online, weight_image);
+        (void)store_weight_image<top_config>(core.online_master, weight_image);
       }
       break;
     case DDQN_OP_SYNC_TARGET:

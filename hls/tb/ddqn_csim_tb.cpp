@@ -131,9 +131,9 @@ int main(int argc, char** argv) {
 
   // 1. Load a weight image the way the firmware does.
   hls::ddqn_core<C> host{};
-  golden::init_he_uniform<C>(host.online, opt.seed);
+  golden::init_core<C>(host, opt.seed);
   accelerator acc;
-  hls::store_weight_image<C>(host.online, acc.image.data());
+  hls::store_weight_image<C>(host.online_master, acc.image.data());
   acc.run(hls::DDQN_OP_LOAD_WEIGHTS);
   log.check(acc.status == hls::DDQN_ST_OK, "load weight image", hls::ddqn_status_name(acc.status));
   golden::ddqn_float<float> ref(golden::to_float_params<float>(host.online));
@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
   log.check(acc.status == hls::DDQN_ST_OK, "store weight image", hls::ddqn_status_name(acc.status));
   hls::ddqn_core<C> stepped{};
   hls::load_weight_image<C>(stepped, acc.image.data(), DDQN_IMAGE_WORDS);
-  const auto fixed_w = golden::to_float_params<double>(stepped.online);
+  const auto fixed_w = golden::to_float_params<double>(stepped.online_master);
   const auto& float_w = ref.online().weights();
   // The two updates (stepped - start) agree up to the kernel's rounding and, rarely, a
   // sample whose greedy next action or ReLU boundary falls differently in fixed point: judge
@@ -227,7 +227,7 @@ int main(int argc, char** argv) {
   log.check(acc.status == hls::DDQN_ST_BAD_OP, "bad op code refused", hls::ddqn_status_name(acc.status));
   acc.run(hls::DDQN_OP_TRAIN, DDQN_MAX_BATCH + 1, lr, mu, gamma);
   log.check(acc.status == hls::DDQN_ST_BAD_BATCH, "oversized batch refused", hls::ddqn_status_name(acc.status));
-  hls::store_weight_image<C>(host.online, acc.image.data());
+  hls::store_weight_image<C>(host.online_master, acc.image.data());
   acc.image[10] ^= 0x40;
   acc.run(hls::DDQN_OP_LOAD_WEIGHTS);
   log.check(acc.status == hls::DDQN_ST_BAD_CHECKSUM, "corrupt weight image refused", hls::ddqn_status_name(acc.status));

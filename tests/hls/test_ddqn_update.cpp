@@ -1,5 +1,6 @@
 // The Double-DQN target, SGD with momentum and the soft target update, on worked examples.
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "cpsdrive/hls/ddqn_train.hpp"
 #include "kernel_test_configs.hpp"
@@ -36,6 +37,7 @@ TEST_CASE("Double-DQN target: the online net selects the action, the target net 
 TEST_CASE("SGD with momentum: v <- mu v + g, w <- w - lr v, over two steps", "[hls][ddqn]") {
   hls::ddqn_core<L> core{};
   set_linear(core.online, 1.0, 0.0, 0.0, 0.0);
+  hls::ddqn_reset_training(core);
   hls::qnet_tensor<L, L::grad_t> g{};
   hls::clear(g);
   hls::layer<0>(g).w[0][0] = 0.5;
@@ -48,27 +50,44 @@ TEST_CASE("SGD with momentum: v <- mu v + g, w <- w - lr v, over two steps", "[h
   // v = 0.5 * 0.5 + 0.5 = 0.75, w = 0.9375 - 0.125 * 0.75 = 0.84375
   CHECK(hls::layer<0>(core.velocity).w[0][0].to_double() == 0.75);
   CHECK(hls::layer<0>(core.online).w[0][0].to_double() == 0.84375);
+  CHECK(hls::layer<0>(core.online_master).w[0][0].to_double() == 0.84375);
   // Untouched parameters stay put.
   CHECK(hls::layer<0>(core.online).w[1][1].to_double() == 0.0);
 }
 
 TEST_CASE("soft update: target <- phi target + (1 - phi) online; phi = 0 copies", "[hls][ddqn]") {
   hls::ddqn_core<L> core{};
-  set_linear(core.online, 1.0, -2.0, 0.5, 4.0);
-  set_linear(core.target, 0.0, 2.0, 0.5, -4.0);
+  set_linear(core.online, 1.0, -2.0, 0.5, 3.0);
+  set_linear(core.target, 0.0, 2.0, 0.5, -3.0);
+  hls::ddqn_reset_training(core);
   hls::ddqn_soft_update(core, L::hyper_t(0.75));
   const auto& t = hls::layer<0>(core.target);
   CHECK(t.w[0][0].to_double() == 0.25);   // 0.75 * 0 + 0.25 * 1
   CHECK(t.w[0][1].to_double() == 1.0);    // 0.75 * 2 + 0.25 * -2
   CHECK(t.w[1][0].to_double() == 0.5);
-  CHECK(t.w[1][1].to_double() == -2.0);   // 0.75 * -4 + 0.25 * 4
+  CHECK(t.w[1][1].to_double() == -1.5);   // 0.75 * -3 + 0.25 * 3
   hls::ddqn_soft_update(core, L::hyper_t(0.0));
   CHECK(t.w[0][1].to_double() == -2.0);
-  CHECK(t.w[1][1].to_double() == 4.0);
+  CHECK(t.w[1][1].to_double() == 3.0);
   // phi = 1 keeps the target.
-  set_linear(core.online, 9.0, 9.0, 9.0, 9.0);
+  set_linear(core.online, 2.5, 2.5, 2.5, 2.5);
+  hls::ddqn_reset_training(core);
   hls::ddqn_soft_update(core, L::hyper_t(1.0));
   CHECK(t.w[0][0].to_double() == 1.0);
+}
+
+TEST_CASE("soft-update steps far below the 16-bit LSB accumulate in the masters", "[hls][ddqn]") {
+  hls::ddqn_core<L> core{};
+  set_linear(core.online, 2.0, 0.0, 0.0, 0.0);
+  set_linear(core.target, 1.0, 0.0, 0.0, 0.0);
+  hls::ddqn_reset_training(core);
+  // Each step moves the target by (1 - phi) (2 - t), about 1e-5: a twelfth of w_t's LSB.
+  const double phi = 0.99999;
+  for (int k = 0; k < 1000; ++k) hls::ddqn_soft_update(core, L::hyper_t(phi));
+  const double expect = 2.0 - std::pow(phi, 1000);  // 1.00995
+  CHECK(hls::layer<0>(core.target_master).w[0][0].to_double() == Approx(expect).margin(1e-5));
+  CHECK(hls::layer<0>(core.target).w[0][0].to_double() == Approx(expect).margin(0x1p-14));
+  CHECK(hls::layer<0>(core.target).w[0][0].to_double() > 1.009);  // it did not stall at 1.0
 }
 
 TEST_CASE("1/n ROM is rounded to nearest for every batch size", "[hls][ddqn]") {
@@ -83,6 +102,7 @@ TEST_CASE("training step: out-of-range actions are skipped and counted, all-inva
   hls::ddqn_core<L> core{};
   set_linear(core.online, 0.5, 0.25, -0.5, 1.0);
   core.target = core.online;
+  hls::ddqn_reset_training(core);
   hls::ddqn_batch<L> b{};
   for (unsigned k = 0; k < L::max_batch; ++k) {
     b.state[k][0] = 1.0;

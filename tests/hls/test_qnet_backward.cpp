@@ -55,6 +55,7 @@ void check_gradients(std::uint64_t seed, double reward_scale) {
   hls::ddqn_core<C> core{};
   golden::init_he_uniform<C>(core.online, seed);
   golden::init_he_uniform<C>(core.target, seed + 100);  // a target that differs from online
+  hls::ddqn_reset_training(core);
   const unsigned n = C::max_batch;
   twin_batch<C, double> b(seed + 7, n, reward_scale);
 

@@ -47,8 +47,7 @@ TEST_CASE("fixed-point DDQN on the chain walk converges to Q* like the float mod
     for (unsigned a = 0; a < 2; ++a) replay.push_back(step(s, a));
 
   hls::ddqn_core<C> fx{};
-  golden::init_he_uniform<C>(fx.online, 42);
-  fx.target = fx.online;
+  golden::init_core<C>(fx, 42);
   golden::ddqn_float<double> fl(golden::to_float_params<double>(fx.online));
 
   const double lr = 0.05, momentum = 0.9, phi = 0.95;

@@ -12,9 +12,9 @@ using namespace cpsdrive;
 using C = hls::qnet_default_config;
 
 namespace {
-std::vector<std::int32_t> image_of(const hls::qnet_params<C>& net) {
+std::vector<std::int32_t> image_of(const hls::ddqn_core<C>& core) {
   std::vector<std::int32_t> img(hls::weight_image_words<C>());
-  hls::store_weight_image<C>(net, img.data());
+  hls::store_weight_image<C>(core.online_master, img.data());
   return img;
 }
 void reseal(std::vector<std::int32_t>& img) {  // recompute the CRC after an edit
@@ -35,8 +35,9 @@ TEST_CASE("CRC-32 of the weight image is the IEEE 802.3 CRC (check value of \"12
 
 TEST_CASE("a stored weight image loads back to identical weights, target and cleared momentum", "[hls][weights]") {
   hls::ddqn_core<C> src{};
-  golden::init_he_uniform<C>(src.online, 5);
-  auto img = image_of(src.online);
+  golden::init_core<C>(src, 5);
+  hls::layer<2>(src.online_master).w[1][1] = 0.1234567;  // a master value finer than w_t
+  auto img = image_of(src);
   CHECK(img.size() == 1897u + 4u);
   CHECK(static_cast<std::uint32_t>(img[0]) == 0x51535043u);
   CHECK(static_cast<std::uint32_t>(img[2]) == 1897u);
@@ -44,19 +45,22 @@ TEST_CASE("a stored weight image loads back to identical weights, target and cle
   hls::ddqn_core<C> dst{};
   hls::layer<1>(dst.velocity).w[3][3] = 0.5;
   REQUIRE(hls::load_weight_image<C>(dst, img.data(), static_cast<std::uint32_t>(img.size())) == hls::DDQN_ST_OK);
-  CHECK(same(dst.online, src.online));
-  CHECK(same(dst.target, src.online));
+  CHECK(hls::layer<2>(dst.online_master).w[1][1] == hls::layer<2>(src.online_master).w[1][1]);
+  CHECK(hls::layer<2>(dst.online).w[1][1] == C::w_t(hls::layer<2>(src.online_master).w[1][1]));
+  CHECK(same(dst.target, dst.online));
   CHECK(hls::layer<1>(dst.velocity).w[3][3].to_double() == 0.0);
+  std::vector<std::int32_t> again(img.size());
+  hls::store_weight_image<C>(dst.online_master, again.data());
+  CHECK(again == img);
 }
 
 TEST_CASE("bad weight images are refused with a status naming the problem, and change nothing",
           "[hls][weights][bad-input]") {
   hls::ddqn_core<C> acc{};
-  golden::init_he_uniform<C>(acc.online, 1);
-  acc.target = acc.online;
+  golden::init_core<C>(acc, 1);
   const hls::ddqn_core<C> before = acc;
-  hls::qnet_params<C> other{};
-  golden::init_he_uniform<C>(other, 2);
+  hls::ddqn_core<C> other{};
+  golden::init_core<C>(other, 2);
   const auto good = image_of(other);
   const auto n = static_cast<std::uint32_t>(good.size());
 
@@ -87,11 +91,15 @@ TEST_CASE("bad weight images are refused with a status naming the problem, and c
   }
   SECTION("a word wider than the weight type") {
     auto img = good;
-    img[100] = 1 << 24;  // w_t is 24 bits: this is not the sign extension of any weight
+    img[100] = 1 << 28;  // master_t is 28 bits: this is not the sign extension of any weight
     reseal(img);
     CHECK(hls::load_weight_image<C>(acc, img.data(), n) == hls::DDQN_ST_BAD_VALUE);
   }
   CHECK(same(acc.online, before.online));
   CHECK(same(acc.target, before.target));
+  bool masters_kept = true;
+  hls::for_each_pair(acc.online_master, before.online_master,
+                     [&](const C::master_t& x, const C::master_t& y) { masters_kept = masters_kept && x == y; });
+  CHECK(masters_kept);
   CHECK(hls::ddqn_status_name(hls::DDQN_ST_BAD_CHECKSUM) == std::string("weight image checksum mismatch"));
 }

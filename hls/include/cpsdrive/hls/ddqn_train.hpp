@@ -18,13 +18,36 @@
 
 namespace cpsdrive::hls {
 
-// Everything the accelerator keeps between operations.
+// Everything the accelerator keeps between operations. The forward passes read the 16-bit
+// copies `online` and `target`; training updates the 28-bit masters and rounds them into
+// the copies after every change, so steps smaller than a 16-bit LSB accumulate.
 template <class C>
 struct ddqn_core {
   qnet_params<C> online;
   qnet_params<C> target;
+  qnet_tensor<C, typename C::master_t> online_master;
+  qnet_tensor<C, typename C::master_t> target_master;
   qnet_tensor<C, typename C::vel_t> velocity;  // SGD momentum buffer
 };
+
+// Round the master weights into the forward copies.
+template <class C>
+void ddqn_round_masters(ddqn_core<C>& core) {
+  using w_t = typename C::w_t;
+  using master_t = typename C::master_t;
+  for_each_pair(core.online, core.online_master, [](w_t& w, const master_t& m) { w = m; });
+  for_each_pair(core.target, core.target_master, [](w_t& w, const master_t& m) { w = m; });
+}
+
+// Start training from the current forward copies: masters <- copies, momentum <- 0.
+template <class C>
+void ddqn_reset_training(ddqn_core<C>& core) {
+  using w_t = typename C::w_t;
+  using master_t = typename C::master_t;
+  for_each_pair(core.online_master, core.online, [](master_t& m, const w_t& w) { m = w; });
+  for_each_pair(core.target_master, core.target, [](master_t& m, const w_t& w) { m = w; });
+  clear(core.velocity);
+}
 
 template <class C>
 struct ddqn_hyper {
@@ -102,28 +125,32 @@ typename C::hyper_t reciprocal_of_count(uint32_t n) {
   return from_raw_bits<typename C::hyper_t>(rom.raw[n <= C::max_batch ? n : 0]);
 }
 
-// SGD with momentum on every parameter: v <- mu v + g; theta <- theta - lr v.
+// SGD with momentum on the master weights: v <- mu v + g; theta <- theta - lr v; then the
+// forward copy is rounded from the new master.
 template <class C>
 void sgd_momentum_step(ddqn_core<C>& core, const qnet_tensor<C, typename C::grad_t>& grads,
                        const ddqn_hyper<C>& h) {
   using vel_t = typename C::vel_t;
+  using master_t = typename C::master_t;
   using w_t = typename C::w_t;
   using grad_t = typename C::grad_t;
-  for_each_pair(core.velocity, grads,
-                [&h](vel_t& v, const grad_t& g) { v = h.momentum * v + g; });
-  for_each_pair(core.online, core.velocity,
-                [&h](w_t& w, const vel_t& v) { w = w - h.lr * v; });
+  for_each_pair(core.velocity, grads, [&h](vel_t& v, const grad_t& g) { v = h.momentum * v + g; });
+  for_each_pair(core.online_master, core.velocity, [&h](master_t& m, const vel_t& v) { m = m - h.lr * v; });
+  for_each_pair(core.online, core.online_master, [](w_t& w, const master_t& m) { w = m; });
 }
 
-// The soft target update of the paper's Algorithm 1: target <- phi target + (1 - phi) online.
+// The soft target update of the paper's Algorithm 1: target <- phi target + (1 - phi) online
+// (on the masters; the target's forward copy is rounded from its new master).
 template <class C>
 void ddqn_soft_update(ddqn_core<C>& core, const typename C::hyper_t& phi) {
+  using master_t = typename C::master_t;
   using w_t = typename C::w_t;
   using hyper_t = typename C::hyper_t;
   const hyper_t one_minus_phi = hyper_t(1) - phi;
-  for_each_pair(core.target, core.online, [&](w_t& t, const w_t& o) {
+  for_each_pair(core.target_master, core.online_master, [&](master_t& t, const master_t& o) {
     t = phi * t + one_minus_phi * o;  // both products exact, quantized once
   });
+  for_each_pair(core.target, core.target_master, [](w_t& w, const master_t& m) { w = m; });
 }
 
 // The batch-mean gradient of the TD loss with respect to the online weights (the targets y

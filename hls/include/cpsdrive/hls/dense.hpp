@@ -9,7 +9,6 @@
 // products per row; the weight rows are partitioned to feed them in one cycle.
 #pragma once
 
-#include "cpsdrive/hls/adder_tree.hpp"
 #include "cpsdrive/hls/qnet_config.hpp"
 #include "cpsdrive/hls/qnet_storage.hpp"
 
@@ -29,9 +28,11 @@ void dense_forward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1
 ForwardRows:
   for (unsigned o = 0; o < D::n_out; ++o) {
 #pragma HLS PIPELINE II = reuse
-    // ForwardCols: n_in full-precision products summed by an exact adder tree; acc_t holds
-    // every bit of the bias plus that sum (see qnet_config), so the row is exact.
-    const acc_t acc = p.b[o] + tree_dot<D::n_in>(p.w[o], x);
+    acc_t acc = p.b[o];
+  ForwardCols:
+    for (unsigned i = 0; i < D::n_in; ++i) {
+      acc += p.w[o][i] * x[i];  // exact: acc_t holds every product bit (see qnet_config)
+    }
     active[o] = acc > acc_t();
     if constexpr (D::is_output) {
       y[o] = acc;  // linear Q-value output, quantized once
@@ -71,11 +72,9 @@ GradRows:
   ErrorCols:
     for (unsigned i = 0; i < D::n_in; ++i) {
 #pragma HLS PIPELINE II = 1
-      decltype(p.w[0][0] * dout[0]) prod[D::n_out];
-#pragma HLS ARRAY_PARTITION variable = prod complete
+      bacc_t sum = bacc_t();
     ErrorRows:
-      for (unsigned o = 0; o < D::n_out; ++o) prod[o] = p.w[o][i] * dout[o];
-      const bacc_t sum = tree_sum<D::n_out>(prod);
+      for (unsigned o = 0; o < D::n_out; ++o) sum += p.w[o][i] * dout[o];  // exact (bacc_t)
       din[i] = x_active[i] ? delta_t(sum) : delta_t();  // ReLU derivative of the layer below
     }
   } else {

@@ -3,7 +3,7 @@
 // Role: the one format in which a trained network enters and leaves the accelerator (and is
 // saved by the host). Words are 32-bit:
 //   [0] magic 0x51535043 ("CPSQ" little-endian)   [1] layout signature (sizes, widths)
-//   [2] number of parameters n                     [3 .. 3+n) parameters, raw w_t bits,
+//   [2] number of parameters n                     [3 .. 3+n) master weights, raw bits,
 //   [3+n] CRC-32 (IEEE 802.3, reflected) of the     sign-extended, canonical order
 //         bytes of words [0 .. 3+n), little-endian   (layer by layer, W row-major, then b)
 // Loading validates everything before it changes anything, so a bad image leaves the
@@ -50,13 +50,14 @@ CrcWords:
 
 // Write `net` as an image; returns the number of words written.
 template <class C>
-uint32_t store_weight_image(const qnet_params<C>& net, int32_t image[weight_image_words<C>()]) {
-  static_assert(C::w_t::width <= 32, "weight words are 32 bits");
+uint32_t store_weight_image(const qnet_tensor<C, typename C::master_t>& net,
+                            int32_t image[weight_image_words<C>()]) {
+  static_assert(C::master_t::width <= 32, "weight words are 32 bits");
   image[0] = static_cast<int32_t>(weight_image_magic);
   image[1] = static_cast<int32_t>(qnet_dims<C>::layout_signature());
   image[2] = static_cast<int32_t>(qnet_dims<C>::n_params());
   uint32_t k = 3;
-  for_each_param(net, [&](const typename C::w_t& w) { image[k++] = static_cast<int32_t>(to_raw_bits(w)); });
+  for_each_param(net, [&](const typename C::master_t& w) { image[k++] = static_cast<int32_t>(to_raw_bits(w)); });
   image[k] = static_cast<int32_t>(weight_image_crc<C>(image));
   return weight_image_words<C>();
 }
@@ -64,7 +65,7 @@ uint32_t store_weight_image(const qnet_params<C>& net, int32_t image[weight_imag
 // Check an image of n_words words; DDQN_ST_OK when it can be loaded into this network.
 template <class C>
 uint32_t check_weight_image(const int32_t* image, uint32_t n_words) {
-  using w_t = typename C::w_t;
+  using master_t = typename C::master_t;
   constexpr uint32_t n = weight_image_words<C>();
   if (n_words != n) return DDQN_ST_BAD_LENGTH;
   if (static_cast<uint32_t>(image[0]) != weight_image_magic) return DDQN_ST_BAD_MAGIC;
@@ -75,8 +76,8 @@ uint32_t check_weight_image(const int32_t* image, uint32_t n_words) {
   if (weight_image_crc<C>(image) != static_cast<uint32_t>(image[n - 1])) return DDQN_ST_BAD_CHECKSUM;
 CheckValues:
   for (uint32_t k = 3; k + 1 < n; ++k) {
-    // A valid word is the sign extension of a w_t: it must survive a round trip unchanged.
-    if (to_raw_bits(from_raw_bits<w_t>(image[k])) != image[k]) return DDQN_ST_BAD_VALUE;
+    // A valid word is the sign extension of a master_t: it survives a round trip unchanged.
+    if (to_raw_bits(from_raw_bits<master_t>(image[k])) != image[k]) return DDQN_ST_BAD_VALUE;
   }
   return DDQN_ST_OK;
 }
@@ -85,13 +86,14 @@ CheckValues:
 // cleared (a fresh start from these weights). Nothing changes unless the image is valid.
 template <class C>
 uint32_t load_weight_image(ddqn_core<C>& core, const int32_t* image, uint32_t n_words) {
-  using w_t = typename C::w_t;
+  using master_t = typename C::master_t;
   const uint32_t status = check_weight_image<C>(image, n_words);
   if (status != DDQN_ST_OK) return status;
   uint32_t k = 3;
-  for_each_param(core.online, [&](w_t& w) { w = from_raw_bits<w_t>(image[k++]); });
-  for_each_pair(core.target, core.online, [](w_t& t, const w_t& o) { t = o; });
+  for_each_param(core.online_master, [&](master_t& w) { w = from_raw_bits<master_t>(image[k++]); });
+  for_each_pair(core.target_master, core.online_master, [](master_t& t, const master_t& o) { t = o; });
   clear(core.velocity);
+  ddqn_round_masters(core);
   return DDQN_ST_OK;
 }
 

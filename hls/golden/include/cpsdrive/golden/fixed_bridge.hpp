@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cpsdrive/golden/qnet_float.hpp"
+#include "cpsdrive/hls/ddqn_train.hpp"
 #include "cpsdrive/hls/qnet_forward.hpp"
 
 namespace cpsdrive::golden {
@@ -81,6 +82,15 @@ template <class C>
 void init_he_uniform(hls::qnet_params<C>& net, std::uint64_t seed) {
   splitmix64 rng(seed);
   init_layers<C, 0>(net, rng);
+}
+
+// A training core started from He-uniform weights: target = online, masters = the forward
+// copies, momentum 0.
+template <class C>
+void init_core(hls::ddqn_core<C>& core, std::uint64_t seed) {
+  init_he_uniform<C>(core.online, seed);
+  core.target = core.online;
+  hls::ddqn_reset_training(core);
 }
 
 // The largest and smallest values of a fixed-point type.
