@@ -6,7 +6,9 @@
 // `csim_design` in Vitis HLS and CTest judge it the same way.
 //
 // Options: --states N (default 10000)  --seed S  --perturb-golden INDEX:DELTA (adds DELTA to
-// golden Q-value INDEX, to prove the comparison bites)  --quiet
+// golden Q-value INDEX, to prove the comparison bites)  --dump FILE (every Q-value's raw bits
+// and the trained weight image, one hex word a line: a native build and an ap_fixed build
+// of the same kernel must write identical files)  --quiet
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -34,11 +36,14 @@ struct options {
   long perturb_index = -1;
   double perturb_delta = 0.0;
   bool quiet = false;
+  std::string dump_path;
 };
 
 [[noreturn]] void usage_error(const std::string& msg) {
   std::fprintf(stderr, "cpsdrive-hls-csim: %s\n", msg.c_str());
-  std::fprintf(stderr, "usage: cpsdrive-hls-csim [--states N] [--seed S] [--perturb-golden INDEX:DELTA] [--quiet]\n");
+  std::fprintf(stderr,
+               "usage: cpsdrive-hls-csim [--states N] [--seed S] [--perturb-golden INDEX:DELTA] [--dump FILE] "
+               "[--quiet]\n");
   std::exit(2);
 }
 
@@ -70,6 +75,8 @@ options parse(int argc, char** argv) {
       char* end = nullptr;
       o.perturb_delta = std::strtod(v.c_str() + colon + 1, &end);
       if (*end != '\0') usage_error("--perturb-golden DELTA is not a number in '" + v + "'");
+    } else if (a == "--dump") {
+      o.dump_path = value();
     } else if (a == "--quiet") {
       o.quiet = true;
     } else {
@@ -139,6 +146,9 @@ int main(int argc, char** argv) {
   golden::ddqn_float<float> ref(golden::to_float_params<float>(host.online));
   const double bound = golden::q_error_bound<C>(host.online);
 
+  // Raw results for --dump, written once at the end (temporary file, then rename).
+  std::vector<long long> dump;
+
   // 2. Forward pass against the golden model over many random states.
   golden::splitmix64 rng(opt.seed ^ 0x5EEDu);
   double max_err = 0.0, sum_err = 0.0;
@@ -148,6 +158,7 @@ int main(int argc, char** argv) {
     random_state(rng, acc.state[0], x);
     acc.run(hls::DDQN_OP_INFER);
     golden_net::vector q_ref = ref.online().forward(x);
+    for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k) dump.push_back(hls::to_raw_bits(acc.q[k]));
     for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k) {
       if (static_cast<long>(n * DDQN_N_ACTIONS + k) == opt.perturb_index) q_ref[k] += static_cast<float>(opt.perturb_delta);
       const double err = std::fabs(acc.q[k].to_double() - q_ref[k]);
@@ -192,6 +203,8 @@ int main(int argc, char** argv) {
   // Compare the stepped weights through the image the accelerator stores.
   acc.run(hls::DDQN_OP_STORE_WEIGHTS);
   log.check(acc.status == hls::DDQN_ST_OK, "store weight image", hls::ddqn_status_name(acc.status));
+  dump.insert(dump.end(), acc.image.begin(), acc.image.end());
+  dump.push_back(hls::to_raw_bits(acc.loss));
   hls::ddqn_core<C> stepped{};
   hls::load_weight_image<C>(stepped, acc.image.data(), DDQN_IMAGE_WORDS);
   const auto fixed_w = golden::to_float_params<double>(stepped.online_master);
@@ -245,6 +258,16 @@ int main(int argc, char** argv) {
               hls::fpga_target::clock_mhz, E::inference_cycles(), E::cycles_to_us(E::inference_cycles()),
               E::train_step_cycles(32), E::cycles_to_us(E::train_step_cycles(32)), E::total_dsp(), E::forward_dsp(),
               E::total_bram18(), E::lutram_bits() / 1000);
+
+  if (!opt.dump_path.empty()) {
+    const std::string tmp = opt.dump_path + ".tmp";
+    std::FILE* f = std::fopen(tmp.c_str(), "w");
+    bool ok = f != nullptr;
+    for (std::size_t k = 0; ok && k < dump.size(); ++k) ok = std::fprintf(f, "%llx\n", static_cast<unsigned long long>(dump[k])) > 0;
+    ok = (f != nullptr && std::fclose(f) == 0) && ok;
+    ok = ok && std::rename(tmp.c_str(), opt.dump_path.c_str()) == 0;
+    log.check(ok, "raw results written", ok ? opt.dump_path + " (" + std::to_string(dump.size()) + " words)" : "cannot write " + opt.dump_path);
+  }
 
   std::printf("%s: %d check(s) failed\n", log.failures == 0 ? "PASS" : "FAIL", log.failures);
   return log.failures == 0 ? 0 : 1;

@@ -170,7 +170,7 @@ ddqn_train_report<C> ddqn_gradients(const ddqn_core<C>& core,
   using delta_t = typename C::delta_t;
   using loss_t = typename C::loss_t;
   constexpr unsigned n_actions = C::dims[C::n_layers];
-  ddqn_train_report<C> rep{DDQN_ST_OK, 0, 0, loss_t()};
+  ddqn_train_report<C> rep{DDQN_ST_OK, 0, 0, loss_t(0)};
   clear(grads);
   if (batch_size == 0 || batch_size > C::max_batch) {
     rep.status = DDQN_ST_BAD_BATCH;
@@ -200,7 +200,7 @@ Samples:
     const delta_t dq_a = td_loss_grad<C>(e) * inv_n;
     delta_t dq[n_actions];
   OutputError:
-    for (unsigned k = 0; k < n_actions; ++k) dq[k] = k == a ? dq_a : delta_t();
+    for (unsigned k = 0; k < n_actions; ++k) dq[k] = k == a ? dq_a : delta_t(0);
     qnet_backward_layers<C, C::n_layers - 1>(core.online, state[n], acts, dq, grads);
   }
   rep.loss = loss_sum * inv_n;

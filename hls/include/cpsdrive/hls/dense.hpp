@@ -33,13 +33,13 @@ ForwardRows:
     for (unsigned i = 0; i < D::n_in; ++i) {
       acc += p.w[o][i] * x[i];  // exact: acc_t holds every product bit (see qnet_config)
     }
-    active[o] = acc > acc_t();
+    active[o] = acc > acc_t(0);
     if constexpr (D::is_output) {
       y[o] = acc;  // linear Q-value output, quantized once
     } else {
       // ReLU, then one quantization. Selecting the accumulator (rather than the result)
       // keeps the C-simulation free of a data-dependent branch per neuron.
-      const acc_t relu = active[o] ? acc : acc_t();
+      const acc_t relu = active[o] ? acc : acc_t(0);
       y[o] = relu;
     }
   }
@@ -72,10 +72,10 @@ GradRows:
   ErrorCols:
     for (unsigned i = 0; i < D::n_in; ++i) {
 #pragma HLS PIPELINE II = 1
-      bacc_t sum = bacc_t();
+      bacc_t sum = bacc_t(0);
     ErrorRows:
       for (unsigned o = 0; o < D::n_out; ++o) sum += p.w[o][i] * dout[o];  // exact (bacc_t)
-      din[i] = x_active[i] ? delta_t(sum) : delta_t();  // ReLU derivative of the layer below
+      din[i] = x_active[i] ? delta_t(sum) : delta_t(0);  // ReLU derivative of the layer below
     }
   } else {
     (void)x_active;

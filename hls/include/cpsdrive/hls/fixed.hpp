@@ -5,6 +5,8 @@
 // the include path; CMake does this when CPSDRIVE_AP_FIXED_INCLUDE_DIR is set).
 // Kernel code names types as `fixed<W, I, AP_RND_CONV, AP_SAT>` and reads or writes raw
 // words only through to_raw_bits()/from_raw_bits(), so it compiles unchanged on both.
+// Zero is always written T(0): a default-constructed ap_fixed is uninitialised (the native
+// type's is 0, but kernel code must not rely on it).
 // Never depends on anything outside hls/.
 #pragma once
 

@@ -139,13 +139,13 @@ struct fpga_estimate {
       if (l > 0) d += C::dims[l + 1] * dsp_per_mult(C::w_t::width, C::delta_t::width);  // ErrorRows
     }
     d += dsp_per_mult(C::hyper_t::width, C::vel_t::width) * 2;  // mu * v and lr * v
-    d += dsp_per_mult(C::hyper_t::width, C::w_t::width) * 2;    // soft update products
+    d += dsp_per_mult(C::hyper_t::width, C::master_t::width) * 2;  // soft update products
     return d;
   }
   static constexpr unsigned total_dsp() { return forward_dsp() + training_extra_dsp(); }
 
   // --- BRAM18 blocks ------------------------------------------------------------------------
-  // Weight, target, momentum and gradient arrays are partitioned into ceil(n_in / reuse)
+  // Weight, target, master, momentum and gradient arrays are partitioned into ceil(n_in / reuse)
   // banks (cyclic on the input dimension) of depth n_out * reuse each.
   static constexpr unsigned tensor_bram(unsigned width) {
     using namespace estimate_detail;
@@ -173,12 +173,12 @@ struct fpga_estimate {
     return bits;
   }
   static constexpr unsigned lutram_bits() {
-    return 2 * tensor_lutram_bits(C::w_t::width) + tensor_lutram_bits(C::vel_t::width) +
-           tensor_lutram_bits(C::grad_t::width);
+    return 2 * tensor_lutram_bits(C::w_t::width) + 2 * tensor_lutram_bits(C::master_t::width) +
+           tensor_lutram_bits(C::vel_t::width) + tensor_lutram_bits(C::grad_t::width);
   }
   static constexpr unsigned total_bram18() {
-    return 2 * tensor_bram(C::w_t::width) + tensor_bram(C::vel_t::width) +
-           tensor_bram(C::grad_t::width) + batch_buffer_bram();
+    return 2 * tensor_bram(C::w_t::width) + 2 * tensor_bram(C::master_t::width) +
+           tensor_bram(C::vel_t::width) + tensor_bram(C::grad_t::width) + batch_buffer_bram();
   }
 };
 

@@ -122,7 +122,7 @@ void for_each_param(Chain& t, F f) {
 // Set every element of a tensor to zero.
 template <class C, class T>
 void clear(qnet_tensor<C, T>& t) {
-  for_each_param(t, [](T& x) { x = T(); });
+  for_each_param(t, [](T& x) { x = T(0); });
 }
 
 }  // namespace cpsdrive::hls

@@ -27,7 +27,7 @@ template <class C, class E>
 typename C::loss_t td_loss_value(const E& e) {
   using loss_t = typename C::loss_t;
   const loss_t le = e;
-  const loss_t abs_e = le < loss_t() ? loss_t(-le) : le;
+  const loss_t abs_e = le < loss_t(0) ? loss_t(-le) : le;
   if constexpr (C::huber_loss) {
     const loss_t one = 1;
     if (abs_e > one) return loss_t(abs_e - loss_t(0.5));
