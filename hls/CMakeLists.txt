@@ -29,6 +29,11 @@ add_executable(cpsdrive-hls-csim tb/ddqn_csim_tb.cpp)
 target_link_libraries(cpsdrive-hls-csim PRIVATE cpsdrive_hls_top cpsdrive_golden)
 cpsdrive_warnings(cpsdrive-hls-csim)
 
+# The analytic FPGA estimate of the default network, as a table.
+add_executable(cpsdrive-hls-estimate tools/fpga_estimate_main.cpp)
+target_link_libraries(cpsdrive-hls-estimate PRIVATE cpsdrive_hls)
+cpsdrive_warnings(cpsdrive-hls-estimate)
+
 if(CPSDRIVE_BUILD_BENCHMARKS)
   include(bench/benchmarks.cmake OPTIONAL)
 endif()

@@ -89,8 +89,8 @@ TEST_CASE("fixed-point DDQN on the chain walk converges to Q* like the float mod
 
   double fx_err = 0, fl_err = 0, fx_vs_fl = 0;
   for (unsigned s = 0; s < n_states; ++s) {
-    C::in_t x[6] = {};
-    x[s] = 1.0;
+    C::in_t x[6];
+    for (unsigned i = 0; i < 6; ++i) x[i] = i == s ? 1.0 : 0.0;  // ap_fixed's {} is not 0
     C::q_t q[2];
     const std::uint32_t a_fx = hls::qnet_infer<C>(fx.online, x, q);
     Eigen::VectorXd xf = Eigen::VectorXd::Zero(6);

@@ -13,9 +13,34 @@
 #include <stdint.h>
 
 #ifdef CPSDRIVE_USE_AP_FIXED
+// Once inlined (-O2 and up) GCC's flow analysis flags reads of uninitialised words inside
+// Xilinx's own code (ap_private's default constructor normalises its indeterminate value,
+// the double constructor's temporaries), even from a system include. Those warnings are
+// about ap_fixed, not about the kernel, so they are silenced for code in this header only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <ap_fixed.h>
+#pragma GCC diagnostic pop
 
 namespace cpsdrive::hls {
+
+// Xilinx declares the modes at global scope; re-declare them here so that code spelling
+// cpsdrive::hls::AP_SAT (as it must for the native type) compiles in both modes.
+using ::ap_o_mode;
+using ::ap_q_mode;
+using ::AP_RND;
+using ::AP_RND_CONV;
+using ::AP_RND_INF;
+using ::AP_RND_MIN_INF;
+using ::AP_RND_ZERO;
+using ::AP_TRN;
+using ::AP_TRN_ZERO;
+using ::AP_SAT;
+using ::AP_SAT_SYM;
+using ::AP_SAT_ZERO;
+using ::AP_WRAP;
+using ::AP_WRAP_SM;
 
 template <int W, int I, ap_q_mode Q = AP_TRN, ap_o_mode O = AP_WRAP, int N = 0>
 using fixed = ::ap_fixed<W, I, Q, O, N>;
