@@ -99,7 +99,8 @@ void BM_train_step_eigen_float(benchmark::State& st) {
   golden::ddqn_float<float> ref(golden::to_float_params<float>(f.core.online));
   const golden::float_hyper<float> h{1e-4f, 0.9f, 0.99f, C::huber_loss};
   const auto batch = static_cast<std::size_t>(st.range(0));
-  const std::vector<golden::float_transition<float>> b(f.fbatch.begin(), f.fbatch.begin() + static_cast<long>(batch));
+  const std::vector<golden::float_transition<float>> b(f.fbatch.begin(),
+                                                       f.fbatch.begin() + static_cast<long>(batch));
   for (auto _ : st) {
     const auto rep = ref.train_step(b, h);
     benchmark::DoNotOptimize(rep);

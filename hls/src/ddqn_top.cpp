@@ -3,13 +3,12 @@
 // (hls/vitis/run_hls.tcl) and what the synthesizability check compiles.
 #include "cpsdrive/hls/ddqn_top.hpp"
 
-void ddqn_top(uint32_t op, uint32_t batch_size, ddqn_hyper_t lr, ddqn_hyper_t momentum,
-              ddqn_hyper_t gamma, ddqn_hyper_t phi, const ddqn_in_t state[DDQN_MAX_BATCH][DDQN_N_IN],
-              const ddqn_in_t next_state[DDQN_MAX_BATCH][DDQN_N_IN],
-              const uint32_t action[DDQN_MAX_BATCH], const ddqn_reward_t reward[DDQN_MAX_BATCH],
-              const uint8_t done[DDQN_MAX_BATCH], int32_t weight_image[DDQN_IMAGE_WORDS],
-              uint32_t weight_words, ddqn_q_t q_out[DDQN_N_ACTIONS], uint32_t* action_out,
-              uint32_t* status_out, ddqn_loss_t* loss_out, uint32_t* used_out) {
+void ddqn_top(uint32_t op, uint32_t batch_size, ddqn_hyper_t lr, ddqn_hyper_t momentum, ddqn_hyper_t gamma,
+              ddqn_hyper_t phi, const ddqn_in_t state[DDQN_MAX_BATCH][DDQN_N_IN],
+              const ddqn_in_t next_state[DDQN_MAX_BATCH][DDQN_N_IN], const uint32_t action[DDQN_MAX_BATCH],
+              const ddqn_reward_t reward[DDQN_MAX_BATCH], const uint8_t done[DDQN_MAX_BATCH],
+              int32_t weight_image[DDQN_IMAGE_WORDS], uint32_t weight_words, ddqn_q_t q_out[DDQN_N_ACTIONS],
+              uint32_t* action_out, uint32_t* status_out, ddqn_loss_t* loss_out, uint32_t* used_out) {
 #pragma HLS INTERFACE mode = s_axilite port = return bundle = control
 #pragma HLS INTERFACE mode = s_axilite port = op bundle = control
 #pragma HLS INTERFACE mode = s_axilite port = batch_size bundle = control
@@ -48,8 +47,8 @@ void ddqn_top(uint32_t op, uint32_t batch_size, ddqn_hyper_t lr, ddqn_hyper_t mo
     }
     case DDQN_OP_TRAIN: {
       const ddqn_hyper<top_config> h{lr, momentum, gamma};
-      const ddqn_train_report<top_config> rep = ddqn_train_step<top_config>(
-          core, state, next_state, action, reward, done, batch_size, h);
+      const ddqn_train_report<top_config> rep =
+          ddqn_train_step<top_config>(core, state, next_state, action, reward, done, batch_size, h);
       status = rep.status;
       *loss_out = rep.loss;
       *used_out = rep.n_used;

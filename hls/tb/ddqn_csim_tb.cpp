@@ -41,16 +41,18 @@ struct options {
 
 [[noreturn]] void usage_error(const std::string& msg) {
   std::fprintf(stderr, "cpsdrive-hls-csim: %s\n", msg.c_str());
-  std::fprintf(stderr,
-               "usage: cpsdrive-hls-csim [--states N] [--seed S] [--perturb-golden INDEX:DELTA] [--dump FILE] "
-               "[--quiet]\n");
+  std::fprintf(
+      stderr,
+      "usage: cpsdrive-hls-csim [--states N] [--seed S] [--perturb-golden INDEX:DELTA] [--dump FILE] "
+      "[--quiet]\n");
   std::exit(2);
 }
 
 unsigned long parse_unsigned(const char* flag, const char* text) {
   char* end = nullptr;
   const unsigned long v = std::strtoul(text, &end, 10);
-  if (end == text || *end != '\0') usage_error(std::string(flag) + " expects a whole number, got '" + text + "'");
+  if (end == text || *end != '\0')
+    usage_error(std::string(flag) + " expects a whole number, got '" + text + "'");
   return v;
 }
 
@@ -98,10 +100,10 @@ struct accelerator {
   std::uint32_t greedy = 0, status = 0, used = 0;
   ddqn_loss_t loss = 0;
 
-  void run(std::uint32_t op, std::uint32_t batch_size = 0, double lr = 0, double mu = 0,
-                    double gamma = 0, double phi = 0, std::uint32_t words = DDQN_IMAGE_WORDS) {
-    ddqn_top(op, batch_size, lr, mu, gamma, phi, state, next_state, action, reward, done, image.data(), words, q,
-             &greedy, &status, &loss, &used);
+  void run(std::uint32_t op, std::uint32_t batch_size = 0, double lr = 0, double mu = 0, double gamma = 0,
+           double phi = 0, std::uint32_t words = DDQN_IMAGE_WORDS) {
+    ddqn_top(op, batch_size, lr, mu, gamma, phi, state, next_state, action, reward, done, image.data(), words,
+             q, &greedy, &status, &loss, &used);
   }
 };
 
@@ -133,8 +135,8 @@ void random_state(golden::splitmix64& rng, ddqn_in_t out[DDQN_N_IN], golden_net:
 int main(int argc, char** argv) {
   const options opt = parse(argc, argv);
   check_log log{0, opt.quiet};
-  std::printf("cpsdrive DDQN accelerator C-simulation (network %u-%u-%u-%u, seed %llu)\n", C::dims[0], C::dims[1],
-              C::dims[2], C::dims[3], static_cast<unsigned long long>(opt.seed));
+  std::printf("cpsdrive DDQN accelerator C-simulation (network %u-%u-%u-%u, seed %llu)\n", C::dims[0],
+              C::dims[1], C::dims[2], C::dims[3], static_cast<unsigned long long>(opt.seed));
 
   // 1. Load a weight image the way the firmware does.
   hls::ddqn_core<C> host{};
@@ -160,7 +162,8 @@ int main(int argc, char** argv) {
     golden_net::vector q_ref = ref.online().forward(x);
     for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k) dump.push_back(hls::to_raw_bits(acc.q[k]));
     for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k) {
-      if (static_cast<long>(n * DDQN_N_ACTIONS + k) == opt.perturb_index) q_ref[k] += static_cast<float>(opt.perturb_delta);
+      if (static_cast<long>(n * DDQN_N_ACTIONS + k) == opt.perturb_index)
+        q_ref[k] += static_cast<float>(opt.perturb_delta);
       const double err = std::fabs(acc.q[k].to_double() - q_ref[k]);
       sum_err += err;
       if (err > max_err) {
@@ -173,8 +176,8 @@ int main(int argc, char** argv) {
   const double agreement = static_cast<double>(agree) / opt.n_states;
   log.check(max_err <= bound, "forward: max |Q - Q_float|",
             fmt("%.6f (bound %.4f, worst state %.0f)", max_err, bound, worst_state));
-  std::printf("         mean |Q - Q_float| %.6f over %u states x %u actions\n", sum_err / (opt.n_states * DDQN_N_ACTIONS),
-              opt.n_states, DDQN_N_ACTIONS);
+  std::printf("         mean |Q - Q_float| %.6f over %u states x %u actions\n",
+              sum_err / (opt.n_states * DDQN_N_ACTIONS), opt.n_states, DDQN_N_ACTIONS);
   log.check(agreement >= 0.99, "forward: argmax agreement", fmt("%.4f%% (need >= 99%%)", 100.0 * agreement));
 
   // 3. One training step and a soft update on a random batch, against the golden model.
@@ -191,7 +194,8 @@ int main(int argc, char** argv) {
     fb[n].done = acc.done[n] != 0;
   }
   const double lr = 0.01, mu = 0.9, gamma = 0.99, phi = 0.9;
-  golden::float_hyper<float> fh{static_cast<float>(lr), static_cast<float>(mu), static_cast<float>(gamma), C::huber_loss};
+  golden::float_hyper<float> fh{static_cast<float>(lr), static_cast<float>(mu), static_cast<float>(gamma),
+                                C::huber_loss};
   acc.run(hls::DDQN_OP_TRAIN, batch, lr, mu, gamma);
   log.check(acc.status == hls::DDQN_ST_OK && acc.used == batch, "train: status and transitions used",
             fmt("status %.0f, used %.0f of %.0f", acc.status, acc.used, batch));
@@ -215,11 +219,14 @@ int main(int argc, char** argv) {
   double diff2 = 0.0, step2 = 0.0, max_w_err = 0.0;
   const auto start_w = golden::to_float_params<double>(host.online);
   for (std::size_t l = 0; l < fixed_w.n_layers(); ++l) {
-    const Eigen::MatrixXd dw_fx = fixed_w.w[l] - start_w.w[l], dw_fl = float_w.w[l].cast<double>() - start_w.w[l];
-    const Eigen::VectorXd db_fx = fixed_w.b[l] - start_w.b[l], db_fl = float_w.b[l].cast<double>() - start_w.b[l];
+    const Eigen::MatrixXd dw_fx = fixed_w.w[l] - start_w.w[l],
+                          dw_fl = float_w.w[l].cast<double>() - start_w.w[l];
+    const Eigen::VectorXd db_fx = fixed_w.b[l] - start_w.b[l],
+                          db_fl = float_w.b[l].cast<double>() - start_w.b[l];
     diff2 += (dw_fx - dw_fl).squaredNorm() + (db_fx - db_fl).squaredNorm();
     step2 += dw_fl.squaredNorm() + db_fl.squaredNorm();
-    max_w_err = std::max({max_w_err, (dw_fx - dw_fl).cwiseAbs().maxCoeff(), (db_fx - db_fl).cwiseAbs().maxCoeff()});
+    max_w_err =
+        std::max({max_w_err, (dw_fx - dw_fl).cwiseAbs().maxCoeff(), (db_fx - db_fl).cwiseAbs().maxCoeff()});
   }
   const double rel_update_err = std::sqrt(diff2 / step2);
   log.check(rel_update_err <= 0.05, "train: update vs float update",
@@ -232,41 +239,52 @@ int main(int argc, char** argv) {
   acc.run(hls::DDQN_OP_INFER);
   const golden_net::vector q_after = after.forward(xs);
   double max_after = 0.0;
-  for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k) max_after = std::max(max_after, std::fabs(acc.q[k].to_double() - q_after[k]));
-  log.check(max_after <= golden::q_error_bound<C>(stepped.online), "forward after training step", fmt("max |Q - Q_float| %.6f", max_after));
+  for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k)
+    max_after = std::max(max_after, std::fabs(acc.q[k].to_double() - q_after[k]));
+  log.check(max_after <= golden::q_error_bound<C>(stepped.online), "forward after training step",
+            fmt("max |Q - Q_float| %.6f", max_after));
 
   // 4. Defined behaviour on bad input: the accelerator refuses and keeps its state.
   acc.run(hls::DDQN_OP_COUNT);
   log.check(acc.status == hls::DDQN_ST_BAD_OP, "bad op code refused", hls::ddqn_status_name(acc.status));
   acc.run(hls::DDQN_OP_TRAIN, DDQN_MAX_BATCH + 1, lr, mu, gamma);
-  log.check(acc.status == hls::DDQN_ST_BAD_BATCH, "oversized batch refused", hls::ddqn_status_name(acc.status));
+  log.check(acc.status == hls::DDQN_ST_BAD_BATCH, "oversized batch refused",
+            hls::ddqn_status_name(acc.status));
   hls::store_weight_image<C>(host.online_master, acc.image.data());
   acc.image[10] ^= 0x40;
   acc.run(hls::DDQN_OP_LOAD_WEIGHTS);
-  log.check(acc.status == hls::DDQN_ST_BAD_CHECKSUM, "corrupt weight image refused", hls::ddqn_status_name(acc.status));
+  log.check(acc.status == hls::DDQN_ST_BAD_CHECKSUM, "corrupt weight image refused",
+            hls::ddqn_status_name(acc.status));
   acc.run(hls::DDQN_OP_LOAD_WEIGHTS, 0, 0, 0, 0, 0, DDQN_IMAGE_WORDS - 1);
-  log.check(acc.status == hls::DDQN_ST_BAD_LENGTH, "short weight image refused", hls::ddqn_status_name(acc.status));
+  log.check(acc.status == hls::DDQN_ST_BAD_LENGTH, "short weight image refused",
+            hls::ddqn_status_name(acc.status));
   acc.run(hls::DDQN_OP_INFER);
   double max_kept = 0.0;
-  for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k) max_kept = std::max(max_kept, std::fabs(acc.q[k].to_double() - q_after[k]));
-  log.check(max_kept <= golden::q_error_bound<C>(stepped.online), "weights kept after refused loads", fmt("max |Q - Q_float| %.6f", max_kept));
+  for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k)
+    max_kept = std::max(max_kept, std::fabs(acc.q[k].to_double() - q_after[k]));
+  log.check(max_kept <= golden::q_error_bound<C>(stepped.online), "weights kept after refused loads",
+            fmt("max |Q - Q_float| %.6f", max_kept));
 
   // 5. The analytic FPGA estimate of this configuration.
   using E = hls::fpga_estimate<C>;
-  std::printf("  analytic estimate at %.0f MHz (not a synthesis report): inference %u cycles = %.3f us; "
-              "train step (batch 32) %u cycles = %.1f us; DSP %u (inference %u); BRAM18 %u; LUTRAM %u kbit\n",
-              hls::fpga_target::clock_mhz, E::inference_cycles(), E::cycles_to_us(E::inference_cycles()),
-              E::train_step_cycles(32), E::cycles_to_us(E::train_step_cycles(32)), E::total_dsp(), E::forward_dsp(),
-              E::total_bram18(), E::lutram_bits() / 1000);
+  std::printf(
+      "  analytic estimate at %.0f MHz (not a synthesis report): inference %u cycles = %.3f us; "
+      "train step (batch 32) %u cycles = %.1f us; DSP %u (inference %u); BRAM18 %u; LUTRAM %u kbit\n",
+      hls::fpga_target::clock_mhz, E::inference_cycles(), E::cycles_to_us(E::inference_cycles()),
+      E::train_step_cycles(32), E::cycles_to_us(E::train_step_cycles(32)), E::total_dsp(), E::forward_dsp(),
+      E::total_bram18(), E::lutram_bits() / 1000);
 
   if (!opt.dump_path.empty()) {
     const std::string tmp = opt.dump_path + ".tmp";
     std::FILE* f = std::fopen(tmp.c_str(), "w");
     bool ok = f != nullptr;
-    for (std::size_t k = 0; ok && k < dump.size(); ++k) ok = std::fprintf(f, "%llx\n", static_cast<unsigned long long>(dump[k])) > 0;
+    for (std::size_t k = 0; ok && k < dump.size(); ++k)
+      ok = std::fprintf(f, "%llx\n", static_cast<unsigned long long>(dump[k])) > 0;
     ok = (f != nullptr && std::fclose(f) == 0) && ok;
     ok = ok && std::rename(tmp.c_str(), opt.dump_path.c_str()) == 0;
-    log.check(ok, "raw results written", ok ? opt.dump_path + " (" + std::to_string(dump.size()) + " words)" : "cannot write " + opt.dump_path);
+    log.check(ok, "raw results written",
+              ok ? opt.dump_path + " (" + std::to_string(dump.size()) + " words)"
+                 : "cannot write " + opt.dump_path);
   }
 
   std::printf("%s: %d check(s) failed\n", log.failures == 0 ? "PASS" : "FAIL", log.failures);

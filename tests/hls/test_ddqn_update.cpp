@@ -20,7 +20,8 @@ void set_linear(hls::qnet_params<L>& net, double w00, double w01, double w10, do
 }
 }  // namespace
 
-TEST_CASE("Double-DQN target: the online net selects the action, the target net evaluates it", "[hls][ddqn]") {
+TEST_CASE("Double-DQN target: the online net selects the action, the target net evaluates it",
+          "[hls][ddqn]") {
   hls::ddqn_core<L> core{};
   // s' = (1, 0). Online: Q = (0.2, 0.9) -> selects action 1. Target: Q = (5.0, 0.5).
   set_linear(core.online, 0.2, 0.0, 0.9, 0.0);
@@ -29,9 +30,11 @@ TEST_CASE("Double-DQN target: the online net selects the action, the target net 
   const L::hyper_t gamma = 0.75;
   // y = r + gamma * Q_target(s', argmax Q_online(s')) = 1 + 0.75 * 0.5 = 1.375, not the
   // max over the target net (which plain DQN would take: 1 + 0.75 * 5 = 4.75).
-  CHECK(hls::ddqn_target<L>(core.online, core.target, s_next, L::reward_t(1.0), false, gamma).to_double() == 1.375);
+  CHECK(hls::ddqn_target<L>(core.online, core.target, s_next, L::reward_t(1.0), false, gamma).to_double() ==
+        1.375);
   // Terminal transitions do not bootstrap: y = r.
-  CHECK(hls::ddqn_target<L>(core.online, core.target, s_next, L::reward_t(-2.5), true, gamma).to_double() == -2.5);
+  CHECK(hls::ddqn_target<L>(core.online, core.target, s_next, L::reward_t(-2.5), true, gamma).to_double() ==
+        -2.5);
 }
 
 TEST_CASE("SGD with momentum: v <- mu v + g, w <- w - lr v, over two steps", "[hls][ddqn]") {
@@ -62,10 +65,10 @@ TEST_CASE("soft update: target <- phi target + (1 - phi) online; phi = 0 copies"
   hls::ddqn_reset_training(core);
   hls::ddqn_soft_update(core, L::hyper_t(0.75));
   const auto& t = hls::layer<0>(core.target);
-  CHECK(t.w[0][0].to_double() == 0.25);   // 0.75 * 0 + 0.25 * 1
-  CHECK(t.w[0][1].to_double() == 1.0);    // 0.75 * 2 + 0.25 * -2
+  CHECK(t.w[0][0].to_double() == 0.25);  // 0.75 * 0 + 0.25 * 1
+  CHECK(t.w[0][1].to_double() == 1.0);   // 0.75 * 2 + 0.25 * -2
   CHECK(t.w[1][0].to_double() == 0.5);
-  CHECK(t.w[1][1].to_double() == -1.5);   // 0.75 * -3 + 0.25 * 3
+  CHECK(t.w[1][1].to_double() == -1.5);  // 0.75 * -3 + 0.25 * 3
   hls::ddqn_soft_update(core, L::hyper_t(0.0));
   CHECK(t.w[0][1].to_double() == -2.0);
   CHECK(t.w[1][1].to_double() == 3.0);

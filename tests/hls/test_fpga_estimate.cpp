@@ -37,7 +37,8 @@ TEST_CASE("estimate formulas on a hand-worked 4-8-2 network with reuse 2", "[hls
 
 TEST_CASE("default network: estimated inference latency <= 1 us at 200 MHz", "[hls][estimate]") {
   using E = fpga_estimate<qnet_default_config>;
-  INFO("inference " << E::inference_cycles() << " cycles, " << E::cycles_to_us(E::inference_cycles()) << " us");
+  INFO("inference " << E::inference_cycles() << " cycles, " << E::cycles_to_us(E::inference_cycles())
+                    << " us");
   CHECK(fpga_target::clock_mhz == 200.0);
   CHECK(E::inference_cycles() <= 200u);
   CHECK(E::cycles_to_us(E::inference_cycles()) <= 1.0);

@@ -25,7 +25,9 @@ long long raw_from(double d) {
 }
 
 // A value given in LSBs of fixed<8, 4>.
-double lsbs(double k) { return k / 16.0; }
+double lsbs(double k) {
+  return k / 16.0;
+}
 
 struct tie_row {
   double in_lsb;
@@ -36,11 +38,11 @@ struct tie_row {
 // rounds half toward zero, RND_MIN_INF half down, RND_INF half away from zero, RND_CONV
 // half to even; off-tie values go to the nearest code in every RND mode.
 const tie_row kTies[] = {
-    {2.5, 2, 2, 3, 2, 2, 3, 2},        {1.5, 1, 1, 2, 1, 1, 2, 2},
+    {2.5, 2, 2, 3, 2, 2, 3, 2},         {1.5, 1, 1, 2, 1, 1, 2, 2},
     {-2.5, -3, -2, -2, -2, -3, -3, -2}, {-1.5, -2, -1, -1, -1, -2, -2, -2},
-    {0.5, 0, 0, 1, 0, 0, 1, 0},        {-0.5, -1, 0, 0, 0, -1, -1, 0},
-    {2.25, 2, 2, 2, 2, 2, 2, 2},       {-2.25, -3, -2, -2, -2, -2, -2, -2},
-    {2.75, 2, 2, 3, 3, 3, 3, 3},       {-2.75, -3, -2, -3, -3, -3, -3, -3},
+    {0.5, 0, 0, 1, 0, 0, 1, 0},         {-0.5, -1, 0, 0, 0, -1, -1, 0},
+    {2.25, 2, 2, 2, 2, 2, 2, 2},        {-2.25, -3, -2, -2, -2, -2, -2, -2},
+    {2.75, 2, 2, 3, 3, 3, 3, 3},        {-2.75, -3, -2, -3, -3, -3, -3, -3},
 };
 
 }  // namespace
@@ -92,7 +94,8 @@ TEST_CASE("ties and off-tie values round as each quantization mode defines", "[h
   }
 }
 
-TEST_CASE("a double is rounded once from its exact value, not from a pre-rounded one", "[hls][fixed][quantization]") {
+TEST_CASE("a double is rounded once from its exact value, not from a pre-rounded one",
+          "[hls][fixed][quantization]") {
   // Just above the 2.5-LSB tie: every RND mode must round up, even the tie-down ones.
   const double above = std::nextafter(lsbs(2.5), 1.0);
   CHECK(raw_from<f84<AP_RND_ZERO>>(above) == 3);
@@ -137,7 +140,7 @@ TEST_CASE("rounding happens first and may carry into overflow", "[hls][fixed][ov
   // -8.03125 = -128.5 LSB: RND rounds the tie up to -128, which is in range.
   CHECK(raw_from<f84<AP_RND, AP_SAT>>(lsbs(-128.5)) == -128);
   CHECK(raw_from<f84<AP_RND_INF, AP_SAT>>(lsbs(-128.5)) == -128);  // -129 saturates back
-  CHECK(raw_from<f84<AP_RND_INF, AP_WRAP>>(lsbs(-128.5)) == 127);   // -129 wraps to +127
+  CHECK(raw_from<f84<AP_RND_INF, AP_WRAP>>(lsbs(-128.5)) == 127);  // -129 wraps to +127
 }
 
 TEST_CASE("negative values, negative I and I greater than W", "[hls][fixed]") {
@@ -159,17 +162,18 @@ TEST_CASE("negative values, negative I and I greater than W", "[hls][fixed]") {
 TEST_CASE("conversions from C integers are exact before quantization", "[hls][fixed][conversion]") {
   CHECK(fixed<8, 4>(5).raw() == 80);
   CHECK(fixed<8, 4>(-8).raw() == -128);
-  CHECK(fixed<8, 4>(8).raw() == -128);                   // 128 wraps
-  CHECK(fixed<8, 4, AP_TRN, AP_SAT>(8).raw() == 127);    // or saturates
+  CHECK(fixed<8, 4>(8).raw() == -128);                 // 128 wraps
+  CHECK(fixed<8, 4, AP_TRN, AP_SAT>(8).raw() == 127);  // or saturates
   CHECK(fixed<8, 4, AP_TRN, AP_SAT>(-1000).raw() == -128);
-  CHECK(fixed<8, 10, AP_RND>(6).raw() == 2);   // LSB 4: 1.5 LSB rounds up
-  CHECK(fixed<8, 10, AP_TRN>(-6).raw() == -2); // -1.5 LSB floors to -2
+  CHECK(fixed<8, 10, AP_RND>(6).raw() == 2);    // LSB 4: 1.5 LSB rounds up
+  CHECK(fixed<8, 10, AP_TRN>(-6).raw() == -2);  // -1.5 LSB floors to -2
   CHECK(fixed<64, 64>(std::numeric_limits<long long>::min()).raw() == std::numeric_limits<long long>::min());
   CHECK(fixed<40, 20>(123456L).to_double() == 123456.0);
   CHECK(fixed<66, 66>(18446744073709551615ULL).to_double() == 18446744073709551615.0);
 }
 
-TEST_CASE("conversion between fixed types quantizes once with the destination's modes", "[hls][fixed][conversion]") {
+TEST_CASE("conversion between fixed types quantizes once with the destination's modes",
+          "[hls][fixed][conversion]") {
   const fixed<16, 8> src(2.53125);  // 40.5 LSB of fixed<8,4>
   CHECK(f84<AP_RND_CONV>(src).raw() == 40);
   CHECK(f84<AP_RND>(src).raw() == 41);
@@ -290,7 +294,7 @@ TEST_CASE("shifts keep the type and move raw bits without quantizing or saturati
   CHECK((a << 3u).to_double() == -4.0);  // 192 wraps to -64, even under AP_SAT
   CHECK((a << 8u).raw() == 0);
   CHECK((a << -1).raw() == 12);  // a negative count shifts the other way
-  const fixed<8, 4> b(-1.5);    // raw -24
+  const fixed<8, 4> b(-1.5);     // raw -24
   CHECK((b >> 1).to_double() == -0.75);
   CHECK((b >> 5).raw() == -1);   // arithmetic: floor(-24 / 32)
   CHECK((b >> 8u).raw() == -1);  // all bits shifted out: sign fill
@@ -334,4 +338,37 @@ TEST_CASE("NaN converts to 0; infinities saturate, or become 0 under SAT_ZERO an
   CHECK(raw_from<f84<AP_TRN, AP_WRAP>>(inf) == 0);
   CHECK(raw_from<f84<AP_TRN, AP_WRAP>>(-inf) == 0);
   CHECK(fixed<16, 6, AP_RND_CONV, AP_SAT>(std::numeric_limits<float>::infinity()).raw() == 32767);
+}
+
+TEST_CASE("+= into a word-wide wrapping accumulator equals the general acc = acc + x, wrap included",
+          "[hls][fixed][compound]") {
+  // fixed<32, 9> and fixed<64, 31> take the word-addition fast path of operator+=; the
+  // expression `acc + x` assigned back goes through the general quantizer. Both must agree,
+  // also when the sum leaves the range and wraps.
+  using w16 = fixed<16, 3, AP_RND_CONV, AP_SAT>;
+  using a16 = fixed<16, 6, AP_RND_CONV, AP_SAT>;
+  using acc32 = fixed<32, 9>;
+  using d32 = fixed<32, 12, AP_RND_CONV, AP_SAT>;
+  using acc64 = fixed<64, 31>;
+  const double ws[] = {-4.0, -1.2345, -0.0001, 0.0, 0.5, 3.99987};
+  const double xs[] = {-32.0, -7.25, -0.001, 0.0, 1.0, 31.999};
+  const double starts[] = {0.0, 255.99, -256.0, -100.5, 12.125};
+  for (double s : starts) {
+    for (double w : ws) {
+      for (double x : xs) {
+        acc32 fast = s, general = s;
+        fast += w16(w) * a16(x);
+        general = general + w16(w) * a16(x);
+        REQUIRE(fast.raw() == general.raw());
+        acc64 fast64 = s, general64 = s;
+        fast64 += w16(w) * d32(x * 60.0);
+        general64 = general64 + w16(w) * d32(x * 60.0);
+        REQUIRE(fast64.raw() == general64.raw());
+      }
+    }
+  }
+  // A concrete wrap: 255.99... + 4 * 1 leaves +-256 and comes back from the bottom.
+  acc32 near_top = acc32::max_value();
+  near_top += w16(1.0) * a16(4.0);
+  CHECK(near_top.to_double() == Approx(-256.0 + 4.0 - std::ldexp(1.0, -23)));
 }

@@ -100,8 +100,8 @@ void check_gradients(std::uint64_t seed, double reward_scale) {
 
   // 2. The kernel's fixed-point gradient against the float gradient.
   hls::qnet_tensor<C, typename C::grad_t> g_fx;
-  const auto rep = hls::ddqn_gradients<C>(core, b.fixed.state, b.fixed.next_state, b.fixed.action, b.fixed.reward,
-                                          b.fixed.done, n, typename C::hyper_t(gamma), g_fx);
+  const auto rep = hls::ddqn_gradients<C>(core, b.fixed.state, b.fixed.next_state, b.fixed.action,
+                                          b.fixed.reward, b.fixed.done, n, typename C::hyper_t(gamma), g_fx);
   REQUIRE(rep.status == hls::DDQN_ST_OK);
   REQUIRE(rep.n_used == n);
   CHECK(rep.loss.to_double() == Approx(ref.loss(b.ref, y, C::huber_loss)).margin(2e-3).epsilon(2e-3));

@@ -124,5 +124,6 @@ TEST_CASE("a NaN state feature becomes 0 and is counted; infinities saturate", "
 TEST_CASE("the float model refuses a state of the wrong size", "[hls][forward][bad-input]") {
   hls::qnet_params<C> net{};
   golden::qnet_float<float> ref(golden::to_float_params<float>(net));
-  CHECK_THROWS_WITH(ref.forward(Eigen::VectorXf::Zero(15)), Catch::Contains("15 features") && Catch::Contains("16"));
+  CHECK_THROWS_WITH(ref.forward(Eigen::VectorXf::Zero(15)),
+                    Catch::Contains("15 features") && Catch::Contains("16"));
 }

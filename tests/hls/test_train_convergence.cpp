@@ -96,8 +96,8 @@ TEST_CASE("fixed-point DDQN on the chain walk converges to Q* like the float mod
     Eigen::VectorXd xf = Eigen::VectorXd::Zero(6);
     xf[s] = 1.0;
     const Eigen::VectorXd q_fl = fl.online().forward(xf);
-    CHECK(a_fx == 1u);                       // the fixed-point policy is optimal
-    CHECK(golden::argmax(q_fl) == 1u);       // and so is the float one
+    CHECK(a_fx == 1u);                  // the fixed-point policy is optimal
+    CHECK(golden::argmax(q_fl) == 1u);  // and so is the float one
     for (unsigned a = 0; a < 2; ++a) {
       fx_err = std::max(fx_err, std::fabs(q[a].to_double() - q_star(s, a)));
       fl_err = std::max(fl_err, std::fabs(q_fl[a] - q_star(s, a)));

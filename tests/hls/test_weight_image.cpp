@@ -27,13 +27,15 @@ bool same(const hls::qnet_params<C>& a, const hls::qnet_params<C>& b) {
 }
 }  // namespace
 
-TEST_CASE("CRC-32 of the weight image is the IEEE 802.3 CRC (check value of \"123456789\")", "[hls][weights]") {
+TEST_CASE("CRC-32 of the weight image is the IEEE 802.3 CRC (check value of \"123456789\")",
+          "[hls][weights]") {
   std::uint32_t crc = 0xFFFFFFFFu;
   for (const char* p = "123456789"; *p; ++p) crc = hls::crc32_update_byte(crc, static_cast<std::uint8_t>(*p));
   CHECK((crc ^ 0xFFFFFFFFu) == 0xCBF43926u);
 }
 
-TEST_CASE("a stored weight image loads back to identical weights, target and cleared momentum", "[hls][weights]") {
+TEST_CASE("a stored weight image loads back to identical weights, target and cleared momentum",
+          "[hls][weights]") {
   hls::ddqn_core<C> src{};
   golden::init_core<C>(src, 5);
   hls::layer<2>(src.online_master).w[1][1] = 0.1234567;  // a master value finer than w_t
@@ -44,7 +46,8 @@ TEST_CASE("a stored weight image loads back to identical weights, target and cle
 
   hls::ddqn_core<C> dst{};
   hls::layer<1>(dst.velocity).w[3][3] = 0.5;
-  REQUIRE(hls::load_weight_image<C>(dst, img.data(), static_cast<std::uint32_t>(img.size())) == hls::DDQN_ST_OK);
+  REQUIRE(hls::load_weight_image<C>(dst, img.data(), static_cast<std::uint32_t>(img.size())) ==
+          hls::DDQN_ST_OK);
   CHECK(hls::layer<2>(dst.online_master).w[1][1] == hls::layer<2>(src.online_master).w[1][1]);
   CHECK(hls::layer<2>(dst.online).w[1][1] == C::w_t(hls::layer<2>(src.online_master).w[1][1]));
   CHECK(same(dst.target, dst.online));
@@ -98,8 +101,9 @@ TEST_CASE("bad weight images are refused with a status naming the problem, and c
   CHECK(same(acc.online, before.online));
   CHECK(same(acc.target, before.target));
   bool masters_kept = true;
-  hls::for_each_pair(acc.online_master, before.online_master,
-                     [&](const C::master_t& x, const C::master_t& y) { masters_kept = masters_kept && x == y; });
+  hls::for_each_pair(
+      acc.online_master, before.online_master,
+      [&](const C::master_t& x, const C::master_t& y) { masters_kept = masters_kept && x == y; });
   CHECK(masters_kept);
   CHECK(hls::ddqn_status_name(hls::DDQN_ST_BAD_CHECKSUM) == std::string("weight image checksum mismatch"));
 }

@@ -77,9 +77,8 @@ struct ddqn_train_report {
 // The Double-DQN target y for one transition.
 template <class C>
 typename C::q_t ddqn_target(const qnet_params<C>& online, const qnet_params<C>& target,
-                            const typename C::in_t next_state[C::dims[0]],
-                            const typename C::reward_t& reward, bool done,
-                            const typename C::hyper_t& gamma) {
+                            const typename C::in_t next_state[C::dims[0]], const typename C::reward_t& reward,
+                            bool done, const typename C::hyper_t& gamma) {
   using q_t = typename C::q_t;
   constexpr unsigned n_actions = C::dims[C::n_layers];
   if (done) return q_t(reward);
@@ -158,14 +157,11 @@ void ddqn_soft_update(ddqn_core<C>& core, const typename C::hyper_t& phi) {
 // range are skipped and counted; the mean is over the transitions used. Reports the mean
 // loss. Nothing but `grads` is written.
 template <class C>
-ddqn_train_report<C> ddqn_gradients(const ddqn_core<C>& core,
-                                    const typename C::in_t state[C::max_batch][C::dims[0]],
-                                    const typename C::in_t next_state[C::max_batch][C::dims[0]],
-                                    const uint32_t action[C::max_batch],
-                                    const typename C::reward_t reward[C::max_batch],
-                                    const uint8_t done[C::max_batch], uint32_t batch_size,
-                                    const typename C::hyper_t& gamma,
-                                    qnet_tensor<C, typename C::grad_t>& grads) {
+ddqn_train_report<C> ddqn_gradients(
+    const ddqn_core<C>& core, const typename C::in_t state[C::max_batch][C::dims[0]],
+    const typename C::in_t next_state[C::max_batch][C::dims[0]], const uint32_t action[C::max_batch],
+    const typename C::reward_t reward[C::max_batch], const uint8_t done[C::max_batch], uint32_t batch_size,
+    const typename C::hyper_t& gamma, qnet_tensor<C, typename C::grad_t>& grads) {
   using q_t = typename C::q_t;
   using delta_t = typename C::delta_t;
   using loss_t = typename C::loss_t;
@@ -227,10 +223,10 @@ ddqn_train_report<C> ddqn_train_step(ddqn_core<C>& core,
 
 // The same step on a batch held in one struct (host-side convenience).
 template <class C>
-ddqn_train_report<C> ddqn_train_step(ddqn_core<C>& core, const ddqn_batch<C>& batch,
-                                     uint32_t batch_size, const ddqn_hyper<C>& h) {
-  return ddqn_train_step<C>(core, batch.state, batch.next_state, batch.action, batch.reward,
-                            batch.done, batch_size, h);
+ddqn_train_report<C> ddqn_train_step(ddqn_core<C>& core, const ddqn_batch<C>& batch, uint32_t batch_size,
+                                     const ddqn_hyper<C>& h) {
+  return ddqn_train_step<C>(core, batch.state, batch.next_state, batch.action, batch.reward, batch.done,
+                            batch_size, h);
 }
 
 }  // namespace cpsdrive::hls

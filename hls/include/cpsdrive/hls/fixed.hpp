@@ -34,11 +34,11 @@ using ::AP_RND_CONV;
 using ::AP_RND_INF;
 using ::AP_RND_MIN_INF;
 using ::AP_RND_ZERO;
-using ::AP_TRN;
-using ::AP_TRN_ZERO;
 using ::AP_SAT;
 using ::AP_SAT_SYM;
 using ::AP_SAT_ZERO;
+using ::AP_TRN;
+using ::AP_TRN_ZERO;
 using ::AP_WRAP;
 using ::AP_WRAP_SM;
 

@@ -20,22 +20,28 @@ struct fpga_target {
   static constexpr double clock_mhz = 200.0;
   static constexpr unsigned dsp_a_bits = 27, dsp_b_bits = 18;
   static constexpr unsigned bram18_bits = 18u * 1024u;
-  static constexpr unsigned lutram_max_depth = 64;   // shallower memories become LUTRAM
-  static constexpr unsigned mult_latency = 3;        // pipelined DSP multiply
+  static constexpr unsigned lutram_max_depth = 64;  // shallower memories become LUTRAM
+  static constexpr unsigned mult_latency = 3;       // pipelined DSP multiply
   static constexpr unsigned mem_read_latency = 1;
   static constexpr unsigned write_back_latency = 1;  // quantize + activation + store
   static constexpr unsigned call_overhead = 4;       // ap_ctrl_hs start/done handshake
 };
 
 namespace estimate_detail {
-constexpr unsigned ceil_div(unsigned a, unsigned b) { return (a + b - 1) / b; }
+constexpr unsigned ceil_div(unsigned a, unsigned b) {
+  return (a + b - 1) / b;
+}
 constexpr unsigned ceil_log2(unsigned n) {
   unsigned k = 0;
   while ((1u << k) < n) ++k;
   return k;
 }
-constexpr unsigned max_u(unsigned a, unsigned b) { return a > b ? a : b; }
-constexpr unsigned min_u(unsigned a, unsigned b) { return a < b ? a : b; }
+constexpr unsigned max_u(unsigned a, unsigned b) {
+  return a > b ? a : b;
+}
+constexpr unsigned min_u(unsigned a, unsigned b) {
+  return a < b ? a : b;
+}
 }  // namespace estimate_detail
 
 // DSP48 slices for one a x b-bit signed multiplier: the wider operand is split into 27-bit
@@ -69,8 +75,8 @@ struct fpga_estimate {
     using namespace estimate_detail;
     const unsigned n_in = C::dims[l], n_out = C::dims[l + 1];
     const unsigned n_mult = ceil_div(n_in, C::reuse);
-    const unsigned depth = fpga_target::mem_read_latency + fpga_target::mult_latency +
-                           ceil_log2(n_mult) + C::reuse + fpga_target::write_back_latency;
+    const unsigned depth = fpga_target::mem_read_latency + fpga_target::mult_latency + ceil_log2(n_mult) +
+                           C::reuse + fpga_target::write_back_latency;
     return pipelined(n_out, C::reuse, depth);
   }
   static constexpr unsigned forward_cycles() {
@@ -89,8 +95,8 @@ struct fpga_estimate {
   static constexpr unsigned backward_layer_cycles(unsigned l) {
     using namespace estimate_detail;
     const unsigned n_in = C::dims[l], n_out = C::dims[l + 1];
-    const unsigned grad_depth = fpga_target::mem_read_latency + fpga_target::mult_latency + 1 +
-                                fpga_target::write_back_latency;
+    const unsigned grad_depth =
+        fpga_target::mem_read_latency + fpga_target::mult_latency + 1 + fpga_target::write_back_latency;
     unsigned c = pipelined(n_out, 1, grad_depth);
     if (l > 0) {
       c += pipelined(n_in, 1,
@@ -110,7 +116,8 @@ struct fpga_estimate {
   }
   // Every parameter once per optimizer pass (velocity, then weights), II 1.
   static constexpr unsigned parameter_pass_cycles() {
-    return pipelined(qnet_dims<C>::n_params(), 1, fpga_target::mem_read_latency + fpga_target::mult_latency + 2);
+    return pipelined(qnet_dims<C>::n_params(), 1,
+                     fpga_target::mem_read_latency + fpga_target::mult_latency + 2);
   }
   static constexpr unsigned train_step_cycles(unsigned batch) {
     return fpga_target::call_overhead + parameter_pass_cycles() /* clear grads */ + batch +
@@ -135,10 +142,10 @@ struct fpga_estimate {
     unsigned d = 0;
     for (unsigned l = 0; l < C::n_layers; ++l) {
       const unsigned in_bits = l == 0 ? C::in_t::width : C::act_t::width;
-      d += C::dims[l] * dsp_per_mult(C::delta_t::width, in_bits);            // GradCols
+      d += C::dims[l] * dsp_per_mult(C::delta_t::width, in_bits);                       // GradCols
       if (l > 0) d += C::dims[l + 1] * dsp_per_mult(C::w_t::width, C::delta_t::width);  // ErrorRows
     }
-    d += dsp_per_mult(C::hyper_t::width, C::vel_t::width) * 2;  // mu * v and lr * v
+    d += dsp_per_mult(C::hyper_t::width, C::vel_t::width) * 2;     // mu * v and lr * v
     d += dsp_per_mult(C::hyper_t::width, C::master_t::width) * 2;  // soft update products
     return d;
   }

@@ -66,8 +66,8 @@ struct raw_of {
       (W <= 8), int8_t,
       typename select<(W <= 16), int16_t,
                       typename select<(W <= 32), int32_t,
-                                      typename select<(W <= 64), int64_t, int128_t>::type>::type>::type>::
-      type type;
+                                      typename select<(W <= 64), int64_t, int128_t>::type>::type>::type>::type
+      type;
 };
 
 // Word for arithmetic on values of up to W bits: 64-bit whenever it suffices, because
@@ -91,7 +91,9 @@ struct unsigned_of<int128_t> {
 template <class T>
 inline constexpr int bits_of = static_cast<int>(sizeof(T) * 8);
 
-constexpr int imax(int a, int b) { return a > b ? a : b; }
+constexpr int imax(int a, int b) {
+  return a > b ? a : b;
+}
 
 // Left shift through the unsigned type: shifting a negative signed value is what the
 // sanitizers flag, the bit pattern is the same. Requires 0 <= s < bits_of<T>.
@@ -296,10 +298,12 @@ class native_fixed {
   constexpr native_fixed operator<<(unsigned int sh) const { return shift_left(sh); }
   constexpr native_fixed operator>>(unsigned int sh) const { return shift_right(sh); }
   constexpr native_fixed operator<<(int sh) const {
-    return sh < 0 ? shift_right(0U - static_cast<unsigned int>(sh)) : shift_left(static_cast<unsigned int>(sh));
+    return sh < 0 ? shift_right(0U - static_cast<unsigned int>(sh))
+                  : shift_left(static_cast<unsigned int>(sh));
   }
   constexpr native_fixed operator>>(int sh) const {
-    return sh < 0 ? shift_left(0U - static_cast<unsigned int>(sh)) : shift_right(static_cast<unsigned int>(sh));
+    return sh < 0 ? shift_left(0U - static_cast<unsigned int>(sh))
+                  : shift_right(static_cast<unsigned int>(sh));
   }
   // ap_fixed narrows wider shift counts to (unsigned) int first.
   constexpr native_fixed operator<<(long sh) const { return *this << static_cast<int>(sh); }
@@ -380,8 +384,8 @@ class native_fixed {
       return false;  // a C integer operand takes the general path
     }
   }
-  static constexpr calc_t kMax = static_cast<calc_t>(
-      (static_cast<typename detail::unsigned_of<calc_t>::type>(1) << (W - 1)) - 1);
+  static constexpr calc_t kMax =
+      static_cast<calc_t>((static_cast<typename detail::unsigned_of<calc_t>::type>(1) << (W - 1)) - 1);
 
   static constexpr raw_t from_int(int64_t v) {
     return static_cast<raw_t>(detail::quantize<W, Q, O, calc_t>(static_cast<calc_t>(v), -kFrac));
@@ -417,11 +421,13 @@ class native_fixed {
 
   constexpr native_fixed shift_left(unsigned int sh) const {
     if (sh >= static_cast<unsigned int>(W)) return native_fixed();
-    return native_fixed(detail::raw_tag{},
-                        static_cast<raw_t>(detail::wrap_to(detail::shl(static_cast<calc_t>(raw_), static_cast<int>(sh)), W)));
+    return native_fixed(
+        detail::raw_tag{},
+        static_cast<raw_t>(detail::wrap_to(detail::shl(static_cast<calc_t>(raw_), static_cast<int>(sh)), W)));
   }
   constexpr native_fixed shift_right(unsigned int sh) const {
-    if (sh >= static_cast<unsigned int>(W)) return native_fixed(detail::raw_tag{}, static_cast<raw_t>(raw_ < 0 ? -1 : 0));
+    if (sh >= static_cast<unsigned int>(W))
+      return native_fixed(detail::raw_tag{}, static_cast<raw_t>(raw_ < 0 ? -1 : 0));
     return native_fixed(detail::raw_tag{}, static_cast<raw_t>(static_cast<calc_t>(raw_) >> sh));
   }
 
@@ -435,7 +441,8 @@ class native_fixed {
       return 0;  // |value| < 1
     } else {
       calc_t q = static_cast<calc_t>(r >> kFrac);
-      if (r < 0 && (static_cast<U>(r) << (detail::bits_of<calc_t> - kFrac)) != 0) q = static_cast<calc_t>(q + 1);
+      if (r < 0 && (static_cast<U>(r) << (detail::bits_of<calc_t> - kFrac)) != 0)
+        q = static_cast<calc_t>(q + 1);
       return static_cast<uint64_t>(static_cast<U>(q));
     }
   }
@@ -462,8 +469,8 @@ constexpr T from_raw_bits(int64_t raw) {
 //   -a : <W + 1, I + 1>
 // with the default AP_TRN / AP_WRAP modes; every result is exact.
 
-template <int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, ap_q_mode Q2,
-          ap_o_mode O2, int N2>
+template <int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, ap_q_mode Q2, ap_o_mode O2,
+          int N2>
 constexpr native_fixed<W1 + W2, I1 + I2> operator*(const native_fixed<W1, I1, Q1, O1, N1>& a,
                                                    const native_fixed<W2, I2, Q2, O2, N2>& b) {
   static_assert(W1 + W2 <= detail::kMaxWidth, "native_fixed: product wider than 128 bits");
@@ -472,7 +479,8 @@ constexpr native_fixed<W1 + W2, I1 + I2> operator*(const native_fixed<W1, I1, Q1
   // overflow), so 16 x 16-bit dot products become packed multiply-adds.
   typedef typename detail::select<(W1 + W2 <= 32), int32_t, typename R::calc_t>::type C;
   // |a * b| < 2^(W1 + W2 - 2): the signed product never overflows C.
-  return R(detail::raw_tag{}, static_cast<typename R::raw_t>(static_cast<C>(a.raw()) * static_cast<C>(b.raw())));
+  return R(detail::raw_tag{},
+           static_cast<typename R::raw_t>(static_cast<C>(a.raw()) * static_cast<C>(b.raw())));
 }
 
 namespace detail {
@@ -495,24 +503,25 @@ struct aligned {
   C a;
   C b;
   constexpr aligned(const native_fixed<W1, I1, Q1, O1, N1>& x, const native_fixed<W2, I2, Q2, O2, N2>& y)
-      : a(shl(static_cast<C>(x.raw()), frac - (W1 - I1))), b(shl(static_cast<C>(y.raw()), frac - (W2 - I2))) {}
+      : a(shl(static_cast<C>(x.raw()), frac - (W1 - I1))),
+        b(shl(static_cast<C>(y.raw()), frac - (W2 - I2))) {}
 };
 
 }  // namespace detail
 
-template <int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, ap_q_mode Q2,
-          ap_o_mode O2, int N2>
-constexpr typename detail::sum_type<W1, I1, W2, I2>::type operator+(const native_fixed<W1, I1, Q1, O1, N1>& a,
-                                                                    const native_fixed<W2, I2, Q2, O2, N2>& b) {
+template <int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, ap_q_mode Q2, ap_o_mode O2,
+          int N2>
+constexpr typename detail::sum_type<W1, I1, W2, I2>::type operator+(
+    const native_fixed<W1, I1, Q1, O1, N1>& a, const native_fixed<W2, I2, Q2, O2, N2>& b) {
   typedef typename detail::sum_type<W1, I1, W2, I2>::type R;
   const detail::aligned<R::width, W1, I1, Q1, O1, N1, W2, I2, Q2, O2, N2> t(a, b);
   return R(detail::raw_tag{}, static_cast<typename R::raw_t>(t.a + t.b));
 }
 
-template <int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, ap_q_mode Q2,
-          ap_o_mode O2, int N2>
-constexpr typename detail::sum_type<W1, I1, W2, I2>::type operator-(const native_fixed<W1, I1, Q1, O1, N1>& a,
-                                                                    const native_fixed<W2, I2, Q2, O2, N2>& b) {
+template <int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, ap_q_mode Q2, ap_o_mode O2,
+          int N2>
+constexpr typename detail::sum_type<W1, I1, W2, I2>::type operator-(
+    const native_fixed<W1, I1, Q1, O1, N1>& a, const native_fixed<W2, I2, Q2, O2, N2>& b) {
   typedef typename detail::sum_type<W1, I1, W2, I2>::type R;
   const detail::aligned<R::width, W1, I1, Q1, O1, N1, W2, I2, Q2, O2, N2> t(a, b);
   return R(detail::raw_tag{}, static_cast<typename R::raw_t>(t.a - t.b));
@@ -525,15 +534,15 @@ constexpr native_fixed<W + 1, I + 1> operator-(const native_fixed<W, I, Q, O, N>
 }
 
 // Exact comparisons between any two widths and binary points.
-#define CPSDRIVE_NATIVE_FIXED_CMP(OP)                                                                         \
-  template <int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, ap_q_mode Q2, ap_o_mode O2, \
-            int N2>                                                                                         \
-  constexpr bool operator OP(const native_fixed<W1, I1, Q1, O1, N1>& a,                                     \
-                             const native_fixed<W2, I2, Q2, O2, N2>& b) {                                   \
+#define CPSDRIVE_NATIVE_FIXED_CMP(OP)                                                                        \
+  template <int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, ap_q_mode Q2, ap_o_mode O2,  \
+            int N2>                                                                                          \
+  constexpr bool operator OP(const native_fixed<W1, I1, Q1, O1, N1>& a,                                      \
+                             const native_fixed<W2, I2, Q2, O2, N2>& b) {                                    \
     const detail::aligned<detail::imax(I1, I2) + detail::imax(W1 - I1, W2 - I2), W1, I1, Q1, O1, N1, W2, I2, \
-                          Q2, O2, N2>                                                                       \
-        t(a, b);                                                                                            \
-    return t.a OP t.b;                                                                                      \
+                          Q2, O2, N2>                                                                        \
+        t(a, b);                                                                                             \
+    return t.a OP t.b;                                                                                       \
   }
 CPSDRIVE_NATIVE_FIXED_CMP(==)
 CPSDRIVE_NATIVE_FIXED_CMP(!=)
@@ -547,45 +556,45 @@ CPSDRIVE_NATIVE_FIXED_CMP(>=)
 // long as ap_fixed<64, 64>, so results and comparisons stay exact. (Unsigned operands
 // would need an ap_ufixed, which is not modelled; convert them explicitly.) Mixed with double only the
 // comparisons exist, and (as in ap_fixed) they compare to_double().
-#define CPSDRIVE_NATIVE_FIXED_INT_OPS(CTYPE, BITS)                                                              \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                                                     \
-  constexpr auto operator*(const native_fixed<W, I, Q, O, N>& a, CTYPE b) {                                    \
-    return a * native_fixed<BITS, BITS>(b);                                                                    \
-  }                                                                                                            \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                                                     \
-  constexpr auto operator*(CTYPE a, const native_fixed<W, I, Q, O, N>& b) {                                    \
-    return native_fixed<BITS, BITS>(a) * b;                                                                    \
-  }                                                                                                            \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                                                     \
-  constexpr auto operator+(const native_fixed<W, I, Q, O, N>& a, CTYPE b) {                                    \
-    return a + native_fixed<BITS, BITS>(b);                                                                    \
-  }                                                                                                            \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                                                     \
-  constexpr auto operator+(CTYPE a, const native_fixed<W, I, Q, O, N>& b) {                                    \
-    return native_fixed<BITS, BITS>(a) + b;                                                                    \
-  }                                                                                                            \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                                                     \
-  constexpr auto operator-(const native_fixed<W, I, Q, O, N>& a, CTYPE b) {                                    \
-    return a - native_fixed<BITS, BITS>(b);                                                                    \
-  }                                                                                                            \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                                                     \
-  constexpr auto operator-(CTYPE a, const native_fixed<W, I, Q, O, N>& b) {                                    \
-    return native_fixed<BITS, BITS>(a) - b;                                                                    \
-  }                                                                                                            \
-  CPSDRIVE_NATIVE_FIXED_INT_CMP(==, CTYPE, BITS)                                                               \
-  CPSDRIVE_NATIVE_FIXED_INT_CMP(!=, CTYPE, BITS)                                                               \
-  CPSDRIVE_NATIVE_FIXED_INT_CMP(<, CTYPE, BITS)                                                                \
-  CPSDRIVE_NATIVE_FIXED_INT_CMP(<=, CTYPE, BITS)                                                               \
-  CPSDRIVE_NATIVE_FIXED_INT_CMP(>, CTYPE, BITS)                                                                \
+#define CPSDRIVE_NATIVE_FIXED_INT_OPS(CTYPE, BITS)                          \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
+  constexpr auto operator*(const native_fixed<W, I, Q, O, N>& a, CTYPE b) { \
+    return a * native_fixed<BITS, BITS>(b);                                 \
+  }                                                                         \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
+  constexpr auto operator*(CTYPE a, const native_fixed<W, I, Q, O, N>& b) { \
+    return native_fixed<BITS, BITS>(a) * b;                                 \
+  }                                                                         \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
+  constexpr auto operator+(const native_fixed<W, I, Q, O, N>& a, CTYPE b) { \
+    return a + native_fixed<BITS, BITS>(b);                                 \
+  }                                                                         \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
+  constexpr auto operator+(CTYPE a, const native_fixed<W, I, Q, O, N>& b) { \
+    return native_fixed<BITS, BITS>(a) + b;                                 \
+  }                                                                         \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
+  constexpr auto operator-(const native_fixed<W, I, Q, O, N>& a, CTYPE b) { \
+    return a - native_fixed<BITS, BITS>(b);                                 \
+  }                                                                         \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
+  constexpr auto operator-(CTYPE a, const native_fixed<W, I, Q, O, N>& b) { \
+    return native_fixed<BITS, BITS>(a) - b;                                 \
+  }                                                                         \
+  CPSDRIVE_NATIVE_FIXED_INT_CMP(==, CTYPE, BITS)                            \
+  CPSDRIVE_NATIVE_FIXED_INT_CMP(!=, CTYPE, BITS)                            \
+  CPSDRIVE_NATIVE_FIXED_INT_CMP(<, CTYPE, BITS)                             \
+  CPSDRIVE_NATIVE_FIXED_INT_CMP(<=, CTYPE, BITS)                            \
+  CPSDRIVE_NATIVE_FIXED_INT_CMP(>, CTYPE, BITS)                             \
   CPSDRIVE_NATIVE_FIXED_INT_CMP(>=, CTYPE, BITS)
-#define CPSDRIVE_NATIVE_FIXED_INT_CMP(OP, CTYPE, BITS)                              \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                         \
-  constexpr bool operator OP(const native_fixed<W, I, Q, O, N>& a, CTYPE b) {      \
-    return a OP native_fixed<BITS, BITS>(b);                                       \
-  }                                                                                \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                         \
-  constexpr bool operator OP(CTYPE a, const native_fixed<W, I, Q, O, N>& b) {      \
-    return native_fixed<BITS, BITS>(a) OP b;                                       \
+#define CPSDRIVE_NATIVE_FIXED_INT_CMP(OP, CTYPE, BITS)                        \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                    \
+  constexpr bool operator OP(const native_fixed<W, I, Q, O, N>& a, CTYPE b) { \
+    return a OP native_fixed<BITS, BITS>(b);                                  \
+  }                                                                           \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                    \
+  constexpr bool operator OP(CTYPE a, const native_fixed<W, I, Q, O, N>& b) { \
+    return native_fixed<BITS, BITS>(a) OP b;                                  \
   }
 CPSDRIVE_NATIVE_FIXED_INT_OPS(int, 32)
 CPSDRIVE_NATIVE_FIXED_INT_OPS(long, 64)
@@ -593,14 +602,14 @@ CPSDRIVE_NATIVE_FIXED_INT_OPS(long long, 64)
 #undef CPSDRIVE_NATIVE_FIXED_INT_OPS
 #undef CPSDRIVE_NATIVE_FIXED_INT_CMP
 
-#define CPSDRIVE_NATIVE_FIXED_DOUBLE_CMP(OP)                                   \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                    \
-  inline bool operator OP(const native_fixed<W, I, Q, O, N>& a, double b) {   \
-    return a.to_double() OP b;                                                \
-  }                                                                           \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                    \
-  inline bool operator OP(double a, const native_fixed<W, I, Q, O, N>& b) {   \
-    return a OP b.to_double();                                                \
+#define CPSDRIVE_NATIVE_FIXED_DOUBLE_CMP(OP)                                \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
+  inline bool operator OP(const native_fixed<W, I, Q, O, N>& a, double b) { \
+    return a.to_double() OP b;                                              \
+  }                                                                         \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
+  inline bool operator OP(double a, const native_fixed<W, I, Q, O, N>& b) { \
+    return a OP b.to_double();                                              \
   }
 CPSDRIVE_NATIVE_FIXED_DOUBLE_CMP(==)
 CPSDRIVE_NATIVE_FIXED_DOUBLE_CMP(!=)

@@ -31,19 +31,19 @@ struct qnet_default_config {
   // Numeric types (see docs/hls-kernel.md, "Fixed-point widths"). The forward datapath is
   // 16 x 16 bits (one DSP48 multiplier each, and packed multiply-adds in C-simulation);
   // training keeps 28-bit master weights so that small SGD steps are not lost.
-  using in_t = fixed<16, 6, AP_RND_CONV, AP_SAT>;        // normalised state features, +-32
-  using act_t = fixed<16, 6, AP_RND_CONV, AP_SAT>;       // hidden activations (after ReLU)
-  using w_t = fixed<16, 3, AP_RND_CONV, AP_SAT>;         // forward weights and biases, LSB 2^-13
-  using master_t = fixed<28, 4, AP_RND_CONV, AP_SAT>;    // training master weights, LSB 2^-24
-  using acc_t = fixed<32, 9>;                            // 16x16 products exactly (23 frac bits)
-  using q_t = fixed<32, 12, AP_RND_CONV, AP_SAT>;        // Q-values, +-2048
-  using reward_t = fixed<24, 10, AP_RND_CONV, AP_SAT>;   // per-step reward, +-512
-  using delta_t = fixed<32, 12, AP_RND_CONV, AP_SAT>;    // back-propagated error signals
-  using bacc_t = fixed<64, 31>;                          // w x delta products exactly (33 frac bits)
-  using grad_t = fixed<40, 12, AP_RND_CONV, AP_SAT>;     // gradient accumulators, LSB 2^-28
-  using vel_t = fixed<32, 8, AP_RND_CONV, AP_SAT>;       // SGD momentum buffer, LSB 2^-24
-  using hyper_t = fixed<32, 2, AP_RND_CONV, AP_SAT>;     // lr, momentum, gamma, phi in [-2, 2)
-  using loss_t = fixed<40, 16, AP_RND_CONV, AP_SAT>;     // reported mean TD loss
+  using in_t = fixed<16, 6, AP_RND_CONV, AP_SAT>;       // normalised state features, +-32
+  using act_t = fixed<16, 6, AP_RND_CONV, AP_SAT>;      // hidden activations (after ReLU)
+  using w_t = fixed<16, 3, AP_RND_CONV, AP_SAT>;        // forward weights and biases, LSB 2^-13
+  using master_t = fixed<28, 4, AP_RND_CONV, AP_SAT>;   // training master weights, LSB 2^-24
+  using acc_t = fixed<32, 9>;                           // 16x16 products exactly (23 frac bits)
+  using q_t = fixed<32, 12, AP_RND_CONV, AP_SAT>;       // Q-values, +-2048
+  using reward_t = fixed<24, 10, AP_RND_CONV, AP_SAT>;  // per-step reward, +-512
+  using delta_t = fixed<32, 12, AP_RND_CONV, AP_SAT>;   // back-propagated error signals
+  using bacc_t = fixed<64, 31>;                         // w x delta products exactly (33 frac bits)
+  using grad_t = fixed<40, 12, AP_RND_CONV, AP_SAT>;    // gradient accumulators, LSB 2^-28
+  using vel_t = fixed<32, 8, AP_RND_CONV, AP_SAT>;      // SGD momentum buffer, LSB 2^-24
+  using hyper_t = fixed<32, 2, AP_RND_CONV, AP_SAT>;    // lr, momentum, gamma, phi in [-2, 2)
+  using loss_t = fixed<40, 16, AP_RND_CONV, AP_SAT>;    // reported mean TD loss
 
   // Loss of the temporal-difference error: Huber with threshold 1 (true) or squared error.
   static constexpr bool huber_loss = true;

@@ -17,8 +17,7 @@ using qnet_params = qnet_tensor<C, typename C::w_t>;
 
 // Forward from layer L on, keeping every layer's output in `acts` (needed for training).
 template <class C, unsigned L = 0>
-void qnet_forward_layers(const qnet_params<C>& net,
-                         const typename layer_dims<C, L>::in_t x[C::dims[L]],
+void qnet_forward_layers(const qnet_params<C>& net, const typename layer_dims<C, L>::in_t x[C::dims[L]],
                          qnet_activations<C>& acts) {
   auto& y = layer_out<L>(acts);
   dense_forward<C, L>(layer<L>(net), x, y, layer_active<L>(acts));

@@ -57,7 +57,8 @@ uint32_t store_weight_image(const qnet_tensor<C, typename C::master_t>& net,
   image[1] = static_cast<int32_t>(qnet_dims<C>::layout_signature());
   image[2] = static_cast<int32_t>(qnet_dims<C>::n_params());
   uint32_t k = 3;
-  for_each_param(net, [&](const typename C::master_t& w) { image[k++] = static_cast<int32_t>(to_raw_bits(w)); });
+  for_each_param(net,
+                 [&](const typename C::master_t& w) { image[k++] = static_cast<int32_t>(to_raw_bits(w)); });
   image[k] = static_cast<int32_t>(weight_image_crc<C>(image));
   return weight_image_words<C>();
 }

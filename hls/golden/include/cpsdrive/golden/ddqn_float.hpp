@@ -45,8 +45,7 @@ class ddqn_float {
   using vector = typename net::vector;
   using transition = float_transition<Scalar>;
 
-  explicit ddqn_float(const params& init)
-      : online_(init), target_(init), velocity_(zeros_like(init)) {}
+  explicit ddqn_float(const params& init) : online_(init), target_(init), velocity_(zeros_like(init)) {}
 
   // y = r + gamma (1 - done) Q_target(s', argmax_a Q_online(s', a)).
   Scalar target_value(const transition& t, Scalar gamma) {

@@ -22,7 +22,8 @@ struct qnet_float_params {
   std::vector<vector> b;
 
   static qnet_float_params zeros(const std::vector<unsigned>& dims) {
-    if (dims.size() < 2) throw std::invalid_argument("a Q-network needs at least an input and an output size");
+    if (dims.size() < 2)
+      throw std::invalid_argument("a Q-network needs at least an input and an output size");
     qnet_float_params p;
     for (std::size_t l = 0; l + 1 < dims.size(); ++l) {
       p.w.push_back(matrix::Zero(dims[l + 1], dims[l]));
