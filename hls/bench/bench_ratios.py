@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Side-by-side ratios of one cpsdrive-hls-bench run (Google Benchmark JSON on stdin or a file).
 
-Prints, for each pair measured in the same run, the fixed-point C-simulation time against the
+Prints, for each pair measured in the same run (CPU time; the median when the run has
+repetitions), the fixed-point C-simulation time against the
 Eigen float golden model's, and exits 1 if the forward pass is more than LIMIT times slower
 (default 3, the kernel's goal).
 """
@@ -19,11 +20,15 @@ def main(argv):
     except (OSError, json.JSONDecodeError) as err:
         print(f"bench_ratios: cannot read benchmark JSON: {err}", file=sys.stderr)
         return 2
-    times = {}
+    # With --benchmark_repetitions the medians are used; otherwise the single runs.
+    times, medians = {}, {}
     for b in data.get("benchmarks", []):
-        if b.get("run_type", "iteration") != "iteration":
-            continue
-        times[b["name"]] = (b["real_time"], b["time_unit"])
+        if b.get("run_type", "iteration") == "aggregate":
+            if b.get("aggregate_name") == "median":
+                medians[b["run_name"]] = (b["cpu_time"], b["time_unit"])
+        else:
+            times[b.get("run_name", b["name"])] = (b["cpu_time"], b["time_unit"])
+    times.update(medians)
     rows = [("forward", "BM_forward_fixed_csim", "BM_forward_eigen_float")]
     for batch in (1, 32, 64):
         rows.append((f"train step, batch {batch}", f"BM_train_step_fixed_csim/{batch}",

@@ -70,28 +70,24 @@ void check_gradients(std::uint64_t seed, double reward_scale) {
   double max_fd_err = 0.0, max_g = 0.0;
   auto& w = ref.online().weights();
   const double h = 1e-6;
+  // Central difference of the loss in one parameter, which is restored afterwards.
+  auto central_difference = [&](double& param) {
+    const double saved = param;
+    param = saved + h;
+    const double up = ref.loss(b.ref, y, C::huber_loss);
+    param = saved - h;
+    const double down = ref.loss(b.ref, y, C::huber_loss);
+    param = saved;
+    return (up - down) / (2 * h);
+  };
   for (std::size_t l = 0; l < w.n_layers(); ++l) {
     for (Eigen::Index k = 0; k < w.w[l].size(); ++k) {
-      double& wk = w.w[l].data()[k];
-      const double saved = wk;
-      wk = saved + h;
-      const double up = ref.loss(b.ref, y, C::huber_loss);
-      wk = saved - h;
-      const double down = ref.loss(b.ref, y, C::huber_loss);
-      wk = saved;
-      const double fd = (up - down) / (2 * h);
-      max_fd_err = std::max(max_fd_err, std::fabs(fd - g_ref.w[l].data()[k]));
-      max_g = std::max(max_g, std::fabs(g_ref.w[l].data()[k]));
+      const double g = g_ref.w[l].data()[k];
+      max_fd_err = std::max(max_fd_err, std::fabs(central_difference(w.w[l].data()[k]) - g));
+      max_g = std::max(max_g, std::fabs(g));
     }
     for (Eigen::Index k = 0; k < w.b[l].size(); ++k) {
-      double& bk = w.b[l][k];
-      const double saved = bk;
-      bk = saved + h;
-      const double up = ref.loss(b.ref, y, C::huber_loss);
-      bk = saved - h;
-      const double down = ref.loss(b.ref, y, C::huber_loss);
-      bk = saved;
-      max_fd_err = std::max(max_fd_err, std::fabs((up - down) / (2 * h) - g_ref.b[l][k]));
+      max_fd_err = std::max(max_fd_err, std::fabs(central_difference(w.b[l][k]) - g_ref.b[l][k]));
     }
   }
   INFO("largest |gradient| " << max_g << ", worst finite-difference error " << max_fd_err);

@@ -94,7 +94,10 @@ void for_each_pair(DstChain& dst, SrcChain& src, F f) {
   PairRows:
     for (unsigned o = 0; o < n_out; ++o) {
     PairCols:
-      for (unsigned i = 0; i < n_in; ++i) f(dst.layer.w[o][i], src.layer.w[o][i]);
+      for (unsigned i = 0; i < n_in; ++i) {
+#pragma HLS PIPELINE II = 1
+        f(dst.layer.w[o][i], src.layer.w[o][i]);
+      }
       f(dst.layer.b[o], src.layer.b[o]);
     }
     for_each_pair(dst.rest, src.rest, f);
@@ -111,7 +114,10 @@ void for_each_param(Chain& t, F f) {
   ParamRows:
     for (unsigned o = 0; o < n_out; ++o) {
     ParamCols:
-      for (unsigned i = 0; i < n_in; ++i) f(t.layer.w[o][i]);
+      for (unsigned i = 0; i < n_in; ++i) {
+#pragma HLS PIPELINE II = 1
+        f(t.layer.w[o][i]);
+      }
     }
   ParamBias:
     for (unsigned o = 0; o < n_out; ++o) f(t.layer.b[o]);
