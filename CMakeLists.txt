@@ -21,6 +21,7 @@ enable_testing()
 include(CpsdriveTesting)
 
 add_subdirectory(hls)
+add_subdirectory(sim)
 
 if(CPSDRIVE_BUILD_TESTS)
   add_subdirectory(tests)

@@ -1,2 +1,3 @@
 # Catch2 suites per component and integration tests; every test carries a component label.
 add_subdirectory(hls)
+add_subdirectory(sim)

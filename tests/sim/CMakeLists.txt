@@ -1,0 +1,3 @@
+# Tests of the sim/ component (label: sim).
+include(track_tests.cmake OPTIONAL)
+include(vehicle_tests.cmake OPTIONAL)
