@@ -5,5 +5,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-scripts/build.sh default
+scripts/build.sh default cpsdrive-hls-csim
 exec build/default/hls/cpsdrive-hls-csim "$@"
