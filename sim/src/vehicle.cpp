@@ -1,0 +1,173 @@
+// cpsdrive::sim vehicle dynamics (see vehicle.hpp and docs/sim-vehicle.md for the formulas).
+// Part of sim/: knows nothing of CAN, firmware, the network, hls/ or the track.
+#include "cpsdrive/sim/vehicle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+
+namespace cpsdrive::sim {
+namespace {
+
+constexpr double rpm_per_radps = 60.0 / (2.0 * std::numbers::pi);
+
+// Clamp that maps NaN to lo (std::clamp would pass a NaN through).
+double clamp_finite(double value, double lo, double hi) noexcept {
+  if (!(value >= lo)) return lo;
+  if (!(value <= hi)) return hi;
+  return value;
+}
+
+double gear_ratio(const vehicle_params& params, int gear) noexcept {
+  if (gear < 1 || gear > vehicle_forward_gears) return 0.0;
+  return params.gear_ratios[static_cast<std::size_t>(gear - 1)];
+}
+
+int select_gear(const vehicle_params& params, const vehicle_state& state, const vehicle_controls& controls,
+                double vx_mps) noexcept {
+  if (controls.shifting == gear_mode::manual)
+    return std::clamp(controls.gear_request, 0, vehicle_forward_gears);
+  int gear = std::clamp(state.gear, 1, vehicle_forward_gears);
+  const double rpm = engine_rpm_at(params, gear, vx_mps);
+  if (rpm > params.upshift_rpm && gear < vehicle_forward_gears) {
+    ++gear;
+  } else if (rpm < params.downshift_rpm && gear > 1) {
+    --gear;
+  }
+  return gear;
+}
+
+}  // namespace
+
+double engine_torque_nm(const vehicle_params& params, double engine_rpm) noexcept {
+  const auto& curve = params.torque_curve;
+  if (!(engine_rpm > curve.front().rpm)) return curve.front().torque_nm;
+  for (std::size_t i = 1; i < curve.size(); ++i) {
+    if (engine_rpm <= curve[i].rpm) {
+      const double span = curve[i].rpm - curve[i - 1].rpm;
+      const double t = span > 0.0 ? (engine_rpm - curve[i - 1].rpm) / span : 1.0;
+      return curve[i - 1].torque_nm + t * (curve[i].torque_nm - curve[i - 1].torque_nm);
+    }
+  }
+  return curve.back().torque_nm;
+}
+
+double engine_rpm_at(const vehicle_params& params, int gear, double vx_mps) noexcept {
+  const double wheel_radps = vx_mps / params.wheel_radius_m;
+  return wheel_radps * gear_ratio(params, gear) * params.final_drive_ratio * rpm_per_radps;
+}
+
+vehicle_state vehicle_step(const vehicle_params& p, const road_surface& surface, const vehicle_state& s,
+                           const vehicle_controls& controls, double dt_s) noexcept {
+  if (!(dt_s > 0.0)) return s;
+  constexpr double g = standard_gravity_mps2;
+  const double m = p.mass_kg;
+  const double a = p.cg_to_front_axle_m;
+  const double b = p.cg_to_rear_axle_m;
+  const double wheelbase_m = a + b;
+  const double mu = clamp_finite(surface.mu, 0.0, 10.0);
+  const double throttle = clamp_finite(controls.throttle, 0.0, 1.0);
+  const double brake = clamp_finite(controls.brake, 0.0, 1.0);
+  const double steer_rad = clamp_finite(controls.steer, -1.0, 1.0) * p.max_steer_rad;
+  const double vx = std::max(s.vx_mps, 0.0);
+  const double vy = s.vy_mps;
+  const double r = s.yaw_rate_radps;
+
+  vehicle_state n = s;
+  n.steer_rad = steer_rad;
+
+  // Powertrain: rpm from the wheels, clamped to idle..redline for the torque lookup; fuel cut at
+  // the redline. No engine braking; neutral idles.
+  n.gear = select_gear(p, s, controls, vx);
+  const double ratio = gear_ratio(p, n.gear);
+  double drive_force_n = 0.0;
+  if (ratio > 0.0) {
+    const double wheel_rpm_of_engine = engine_rpm_at(p, n.gear, vx);
+    n.engine_rpm = std::clamp(wheel_rpm_of_engine, p.idle_rpm, p.redline_rpm);
+    if (wheel_rpm_of_engine < p.redline_rpm) {
+      const double engine_nm = throttle * engine_torque_nm(p, n.engine_rpm);
+      drive_force_n = engine_nm * ratio * p.final_drive_ratio * p.driveline_efficiency / p.wheel_radius_m;
+    }
+  } else {
+    n.engine_rpm = p.idle_rpm;
+  }
+
+  // Axle loads with longitudinal load transfer from the last substep's acceleration.
+  const double weight_n = m * g;
+  const double front_load_n =
+      std::clamp(m * (g * b - s.accel_long_mps2 * p.cg_height_m) / wheelbase_m, 0.0, weight_n);
+  const double rear_load_n = weight_n - front_load_n;
+  const double front_limit_n = mu * front_load_n;
+  const double rear_limit_n = mu * rear_load_n;
+
+  // Brakes split in proportion to the axle loads (ideal balance), each axle force limited by friction
+  // (a locked axle: no ABS).
+  const double brake_n = brake * p.max_brake_force_n;
+  const double front_brake_n = weight_n > 0.0 ? brake_n * front_load_n / weight_n : 0.0;
+  const double rear_brake_n = brake_n - front_brake_n;
+  const double fx_front = std::clamp(drive_force_n - front_brake_n, -front_limit_n, front_limit_n);
+  const double fx_rear = std::clamp(-rear_brake_n, -rear_limit_n, rear_limit_n);
+
+  // Lateral tyre forces: linear in the slip angle, saturated at what the friction circle leaves
+  // after the longitudinal force (longitudinal force has priority).
+  const double slip_front_rad = std::atan2(vy + a * r, vx) - steer_rad;
+  const double slip_rear_rad = std::atan2(vy - b * r, vx);
+  const double fy_front_max = std::sqrt(std::max(0.0, front_limit_n * front_limit_n - fx_front * fx_front));
+  const double fy_rear_max = std::sqrt(std::max(0.0, rear_limit_n * rear_limit_n - fx_rear * fx_rear));
+  const double fy_front =
+      std::clamp(-p.cornering_stiffness_front_npr * slip_front_rad, -fy_front_max, fy_front_max);
+  const double fy_rear =
+      std::clamp(-p.cornering_stiffness_rear_npr * slip_rear_rad, -fy_rear_max, fy_rear_max);
+
+  const double cos_d = std::cos(steer_rad);
+  const double sin_d = std::sin(steer_rad);
+  const double drag_n = 0.5 * p.air_density_kgpm3 * p.drag_area_m2 * vx * vx;
+  const double rolling_n = p.rolling_resistance * weight_n;
+  const double fy_total = fx_front * sin_d + fy_front * cos_d + fy_rear;
+  const double yaw_moment_nm = a * (fx_front * sin_d + fy_front * cos_d) - b * fy_rear;
+
+  // Blend weight: 0 = kinematic bicycle, 1 = dynamic bicycle.
+  const double w =
+      std::clamp((vx - p.kinematic_below_mps) / (p.dynamic_above_mps - p.kinematic_below_mps), 0.0, 1.0);
+
+  // Velocities (explicit in the forces). vx >= 0: every resisting force stops the car and cannot
+  // reverse it.
+  const double dvx =
+      (fx_front * cos_d + fx_rear - drag_n - rolling_n) / m + w * (-fy_front * sin_d / m + vy * r);
+  n.vx_mps = std::max(0.0, vx + dt_s * dvx);
+  const double vy_dyn = vy + dt_s * (fy_total / m - vx * r);
+  const double r_dyn = r + dt_s * yaw_moment_nm / p.yaw_inertia_kgm2;
+  const double tan_d = std::tan(steer_rad);
+  const double r_kin = n.vx_mps * tan_d / wheelbase_m;
+  const double vy_kin = n.vx_mps * b * tan_d / wheelbase_m;
+  n.vy_mps = w * vy_dyn + (1.0 - w) * vy_kin;
+  n.yaw_rate_radps = w * r_dyn + (1.0 - w) * r_kin;
+
+  // Pose from the new velocities at the mid-substep heading.
+  n.yaw_rad = s.yaw_rad + dt_s * n.yaw_rate_radps;
+  const double yaw_mid = 0.5 * (s.yaw_rad + n.yaw_rad);
+  const double cos_y = std::cos(yaw_mid);
+  const double sin_y = std::sin(yaw_mid);
+  n.x_m = s.x_m + dt_s * (n.vx_mps * cos_y - n.vy_mps * sin_y);
+  n.y_m = s.y_m + dt_s * (n.vx_mps * sin_y + n.vy_mps * cos_y);
+  n.odometer_m = s.odometer_m + dt_s * std::hypot(n.vx_mps, n.vy_mps);
+  n.wheel_rotation_rad = s.wheel_rotation_rad + dt_s * n.vx_mps / p.wheel_radius_m;
+
+  // IMU: body-frame acceleration of the centre of gravity.
+  n.accel_long_mps2 = (n.vx_mps - vx) / dt_s - w * vy * r;
+  n.accel_lat_mps2 = w * fy_total / m + (1.0 - w) * n.vx_mps * n.yaw_rate_radps;
+  return n;
+}
+
+vehicle_state vehicle_control_step(const vehicle_params& params, const road_surface& surface,
+                                   const vehicle_state& state, const vehicle_controls& controls, double dt_s,
+                                   int substeps) noexcept {
+  if (substeps < 1) return state;
+  const double substep_s = dt_s / static_cast<double>(substeps);
+  vehicle_state s = state;
+  for (int i = 0; i < substeps; ++i) s = vehicle_step(params, surface, s, controls, substep_s);
+  return s;
+}
+
+}  // namespace cpsdrive::sim
