@@ -12,3 +12,6 @@ cpsdrive_add_expected_failure(csim_testbench_fails_on_perturbed_golden LABEL hls
 cpsdrive_add_expected_failure(csim_testbench_rejects_bad_flag LABEL hls
   REGEX "unknown option '--bogus'"
   COMMAND $<TARGET_FILE:cpsdrive-hls-csim> --bogus)
+cpsdrive_add_expected_failure(csim_testbench_rejects_negative_count LABEL hls
+  REGEX "--states expects a whole number, got '-5'"
+  COMMAND $<TARGET_FILE:cpsdrive-hls-csim> --states -5)
