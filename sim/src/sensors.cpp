@@ -1,0 +1,137 @@
+// Range beams against road edges and other cars, their noise, the wheel encoder and the IMU
+// (sim/include/cpsdrive/sim/sensors.hpp, docs/sim-sensors.md).
+#include "cpsdrive/sim/sensors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace cpsdrive::sim {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double rad_per_deg = pi / 180.0;
+
+// Ray (ox, oy) + t (dx, dy), t >= 0, with (dx, dy) a unit vector, against a box whose yaw is given as
+// (cos, sin). Returns max_range_m on a miss.
+double ray_box(double ox, double oy, double dx, double dy, const vehicle_box& box, double cos_yaw,
+               double sin_yaw, double max_range_m) noexcept {
+  // Into the box frame (rotate by -yaw about the box centre).
+  const double rx = ox - box.x_m;
+  const double ry = oy - box.y_m;
+  const double o[2] = {rx * cos_yaw + ry * sin_yaw, -rx * sin_yaw + ry * cos_yaw};
+  const double d[2] = {dx * cos_yaw + dy * sin_yaw, -dx * sin_yaw + dy * cos_yaw};
+  const double h[2] = {0.5 * box.length_m, 0.5 * box.width_m};
+  double t_enter = 0.0;
+  double t_exit = max_range_m;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (d[axis] == 0.0) {
+      if (o[axis] < -h[axis] || o[axis] > h[axis]) return max_range_m;  // parallel, outside the slab
+      continue;
+    }
+    const double inv = 1.0 / d[axis];
+    double t1 = (-h[axis] - o[axis]) * inv;
+    double t2 = (h[axis] - o[axis]) * inv;
+    if (t1 > t2) std::swap(t1, t2);
+    t_enter = std::max(t_enter, t1);
+    t_exit = std::min(t_exit, t2);
+    if (t_enter > t_exit) return max_range_m;
+  }
+  return std::min(t_enter, max_range_m);  // 0 when the origin is inside (or on) the box
+}
+
+}  // namespace
+
+double cast_ray_to_box(double x_m, double y_m, double angle_rad, const vehicle_box& box,
+                       double max_range_m) noexcept {
+  return ray_box(x_m, y_m, std::cos(angle_rad), std::sin(angle_rad), box, std::cos(box.yaw_rad),
+                 std::sin(box.yaw_rad), max_range_m);
+}
+
+std::vector<double> default_beam_angles() {
+  constexpr double deg[] = {-90.0, -60.0, -30.0, -10.0, 0.0, 10.0, 30.0, 60.0, 90.0};
+  std::vector<double> a;
+  a.reserve(std::size(deg));
+  for (double v : deg) a.push_back(v * rad_per_deg);
+  return a;
+}
+
+std::vector<double> scr_default_angles() {
+  std::vector<double> a;
+  a.reserve(19);
+  for (int i = -9; i <= 9; ++i) a.push_back(static_cast<double>(i * 10) * rad_per_deg);
+  return a;
+}
+
+pose2 sensor_origin(double x_m, double y_m, double yaw_rad, const range_beams& beams) noexcept {
+  return {x_m + beams.mount_forward_m * std::cos(yaw_rad), y_m + beams.mount_forward_m * std::sin(yaw_rad),
+          yaw_rad};
+}
+
+void sense_ranges(const track& road, double x_m, double y_m, double yaw_rad, const range_beams& beams,
+                  std::span<const vehicle_box> boxes, std::span<double> out) {
+  if (out.size() != beams.angles_rad.size()) {
+    throw std::invalid_argument("sense_ranges: out has " + std::to_string(out.size()) + " slots for " +
+                                std::to_string(beams.angles_rad.size()) + " beams");
+  }
+  const pose2 origin = sensor_origin(x_m, y_m, yaw_rad, beams);
+  const double max_range = beams.max_range_m;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double angle = yaw_rad + beams.angles_rad[i];
+    double r = std::min(road.cast_ray_to_edges(origin.x_m, origin.y_m, angle, max_range), max_range);
+    const double dx = std::cos(angle);
+    const double dy = std::sin(angle);
+    for (const vehicle_box& box : boxes) {
+      // Cheap reject: the box's circumscribed circle is behind the origin or beyond the current best.
+      const double cx = box.x_m - origin.x_m;
+      const double cy = box.y_m - origin.y_m;
+      const double radius = 0.5 * std::sqrt(box.length_m * box.length_m + box.width_m * box.width_m);
+      const double along = cx * dx + cy * dy;
+      const double across = cx * dy - cy * dx;
+      if (along + radius < 0.0 || along - radius > r || std::abs(across) > radius) continue;
+      r = std::min(
+          r, ray_box(origin.x_m, origin.y_m, dx, dy, box, std::cos(box.yaw_rad), std::sin(box.yaw_rad), r));
+    }
+    out[i] = r;
+  }
+}
+
+void apply_range_noise(std::span<double> ranges, const sensor_noise& noise, splitmix64& rng,
+                       double max_range_m) noexcept {
+  const double effective_max = max_range_m * std::clamp(noise.range_scale, 0.0, 1.0);
+  for (double& r : ranges) {
+    const double u_drop = rng.next_unit();
+    const double u1 = 1.0 - rng.next_unit();  // (0, 1]: log is finite
+    const double u2 = rng.next_unit();
+    if (u_drop < noise.dropout_probability) {
+      r = effective_max;
+      continue;
+    }
+    const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * pi * u2);
+    r = std::clamp(std::min(r, effective_max) + noise.range_sigma_m * z, 0.0, effective_max);
+  }
+}
+
+std::uint32_t encoder_ticks(const vehicle_state& state, const wheel_encoder& encoder) noexcept {
+  constexpr double counter_modulus = 4294967296.0;  // 2^32
+  const double counts =
+      std::floor(state.wheel_rotation_rad / (2.0 * pi) * static_cast<double>(encoder.ticks_per_rev));
+  if (!std::isfinite(counts)) return 0;
+  double wrapped = std::fmod(counts, counter_modulus);  // exact for integers
+  if (wrapped < 0.0) wrapped += counter_modulus;
+  return static_cast<std::uint32_t>(wrapped);
+}
+
+std::int32_t encoder_delta_ticks(std::uint32_t before, std::uint32_t after) noexcept {
+  const std::uint32_t diff = after - before;  // modulo 2^32
+  return diff >= 0x80000000u ? -static_cast<std::int32_t>(~diff) - 1 : static_cast<std::int32_t>(diff);
+}
+
+imu_reading read_imu(const vehicle_state& state) noexcept {
+  return {state.yaw_rate_radps, state.accel_long_mps2, state.accel_lat_mps2};
+}
+
+}  // namespace cpsdrive::sim
