@@ -1,0 +1,124 @@
+// cpsdrive::sim Gym-style platoon environment on top of the world (world.hpp): reset(seed) ->
+// observation, step(action) -> {observation, reward, terminated, truncated, info}, the DDQN's nine
+// discrete actions, the accelerator's 16-float observation, and a batch of environments.
+// Part of sim/: knows nothing of CAN, firmware, the network or hls/. See docs/sim-env.md.
+//
+// Observation (16 floats, the order of the accelerator's input):
+//   0..8  range beams (sense_ranges, default_beam_angles -90 -60 -30 -10 0 10 30 60 90 deg, right to
+//         left, against the road edges and the other cars) / 200 m, in [0, 1]
+//   9     ego speed vx / 50 m/s, >= 0 (1 at 50 m/s)
+//   10    brake applied in the last step, [0, 1] (0 after reset)
+//   11    gear / 6, [0, 1]
+//   12    lateral offset of the ego centre / road half width, + = left ([-1, 1] on the road)
+//   13    heading error (ego yaw - track heading, wrapped) / pi, [-1, 1], + = nose left of the road
+//   14    gap to the car ahead in the ego's lane (bumper to bumper) / 200 m, clamped to [0, 1]; 1 if none
+//   15    relative speed (car ahead - ego) / 20 m/s, clamped to [-1, 1]; 0 if none
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "cpsdrive/sim/reward.hpp"
+#include "cpsdrive/sim/sensors.hpp"
+#include "cpsdrive/sim/world.hpp"
+
+namespace cpsdrive::sim {
+
+inline constexpr int env_action_count = 9;
+inline constexpr std::size_t observation_size = 16;
+inline constexpr std::size_t observation_beams = 9;
+using observation = std::array<float, observation_size>;
+
+// Normalisation constants of the observation.
+inline constexpr double obs_range_scale_m = 200.0;
+inline constexpr double obs_speed_scale_mps = 50.0;
+inline constexpr double obs_gear_scale = 6.0;
+inline constexpr double obs_gap_scale_m = 200.0;
+inline constexpr double obs_rel_speed_scale_mps = 20.0;
+
+// The discrete action table: action = 3 * steer_index + longitudinal_index.
+//   steer_index        0: steer +0.25 (left)   1: 0 (straight)       2: -0.25 (right)
+//   longitudinal_index 0: brake 0.5             1: hold, throttle 0.2  2: accelerate, throttle 0.8
+//   action | steer | throttle | brake        action | steer | throttle | brake
+//     0    | +0.25 |   0.0    |  0.5           5    |  0    |   0.8    |  0
+//     1    | +0.25 |   0.2    |  0             6    | -0.25 |   0.0    |  0.5
+//     2    | +0.25 |   0.8    |  0             7    | -0.25 |   0.2    |  0
+//     3    |  0    |   0.0    |  0.5           8    | -0.25 |   0.8    |  0
+//     4    |  0    |   0.2    |  0
+// Automatic gearbox. Throws std::invalid_argument for an action outside 0..8.
+vehicle_controls action_to_controls(int action);
+
+struct env_config {
+  world_config world{};
+  // lane_half_width_m is replaced by half the track's lane width at construction.
+  reward_weights reward{};
+  double lane_change_safe_gap_m = 10.0;  // a lane change is legitimate when the new lane's follower is
+                                         // at least this far behind and the new lane's gap ahead is larger
+};
+
+struct step_info {
+  bool collision = false;
+  bool off_road = false;
+  double gap_m = 0.0;  // to the car ahead in the ego's lane, +infinity when none
+  double speed_mps = 0.0;
+  int lane = 0;  // track::off_road_lane (-1) when off the road
+  bool lane_change = false;
+  int step = 0;
+  double time_s = 0.0;
+  reward_terms reward{};
+};
+
+struct step_result {
+  observation obs{};
+  double reward = 0.0;
+  bool terminated = false;  // collision / off road (as the world_config flags ask)
+  bool truncated = false;   // max_episode_steps reached without termination
+  step_info info{};
+};
+
+class platoon_env {
+ public:
+  explicit platoon_env(env_config config = {});
+
+  observation reset(std::uint64_t seed);
+  // Throws std::invalid_argument for an invalid action and std::logic_error when the episode has
+  // ended (terminated or truncated) and reset() was not called.
+  step_result step(int action);
+  step_result step_controls(const vehicle_controls& controls);
+
+  observation current_observation() const;
+  const world& sim_world() const { return world_; }
+  const env_config& config() const { return config_; }
+  bool done() const { return done_; }
+
+ private:
+  env_config config_;
+  world world_;
+  range_beams beams_{};
+  int prev_lane_ = 0;
+  double since_lane_change_s_ = 0.0;
+  bool done_ = false;
+};
+
+// N independent environments stepped in a simple loop (env i gets actions[i]).
+class platoon_env_batch {
+ public:
+  platoon_env_batch(const env_config& config, std::size_t count);
+
+  std::size_t size() const { return envs_.size(); }
+  platoon_env& env(std::size_t i) { return envs_.at(i); }
+  const platoon_env& env(std::size_t i) const { return envs_.at(i); }
+
+  // seeds.size() and out.size() must equal size() (std::invalid_argument otherwise).
+  void reset(std::span<const std::uint64_t> seeds, std::span<observation> out);
+  // actions.size() and out.size() must equal size(); no heap allocation.
+  void step(std::span<const int> actions, std::span<step_result> out);
+
+ private:
+  std::vector<platoon_env> envs_;
+};
+
+}  // namespace cpsdrive::sim

@@ -1,0 +1,137 @@
+// cpsdrive::sim platoon world: the ego car (full vehicle dynamics, driven by controls), the platoon
+// leader (full vehicle dynamics; its speed follows leader_profile through a P controller on the
+// pedals, its steering follows its lane with Stanley plus curvature feed-forward) and traffic cars in
+// the other lanes (kinematic along s with IDM, no lane changes), on a track. Detects collisions
+// (oriented-box overlap, separating axis) and leaving the road.
+// Part of sim/: knows nothing of CAN, firmware, the network or hls/. See docs/sim-env.md.
+//
+// Conventions: SI units, units in the names; state is plain data; world::step is deterministic for a
+// given (config, seed) and does not allocate after reset().
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cpsdrive/sim/idm.hpp"
+#include "cpsdrive/sim/lateral_control.hpp"
+#include "cpsdrive/sim/leader_profile.hpp"
+#include "cpsdrive/sim/sensors.hpp"
+#include "cpsdrive/sim/track.hpp"
+#include "cpsdrive/sim/vehicle.hpp"
+
+namespace cpsdrive::sim {
+
+struct world_config {
+  std::string track_name = "oval";  // a built-in track (builtin_track)
+  int traffic_cars = 6;             // in the lanes other than ego_lane; >= 0
+  int ego_lane = 0;                 // lane of the ego and the leader at reset (0 = rightmost)
+  double ego_start_s_m = 0.0;       // ego centre along the track at reset
+  double leader_gap_m = 40.0;       // bumper-to-bumper gap from the ego's front to the leader's rear, > 0
+  std::uint64_t seed = 0;           // used by reset() without an explicit seed
+  int max_episode_steps = 3000;     // 60 s of 20 ms steps; the env truncates after this many
+  bool terminate_on_collision = true;
+  bool terminate_on_off_road = true;
+  double car_length_m = default_car_length_m;  // all cars
+  double car_width_m = default_car_width_m;
+  vehicle_params ego_params{};
+  vehicle_params leader_params{};
+  road_surface surface = dry_road;
+  leader_profile_params leader_profile{};
+  double leader_speed_gain_per_s = 2.0;        // P gain: desired accel = profile accel + gain (v_ref - v)
+  stanley_params lane_keeping{4.0, 1.0, 0.5};  // leader (and reference driver) lane keeping: k 4 /s
+  idm_params traffic_idm{};                    // desired speed replaced per car (seeded, see below)
+  double traffic_min_speed_mps = 28.0;         // traffic desired speeds are uniform in [min, max)
+  double traffic_max_speed_mps = 34.0;
+};
+
+// A traffic car: kinematic along the track centre line at a lane's offset.
+struct traffic_car {
+  double s_m = 0.0;
+  int lane = 0;
+  double speed_mps = 0.0;
+  double desired_speed_mps = 0.0;
+  double accel_mps2 = 0.0;  // IDM acceleration applied in the last step
+};
+
+struct world_state {
+  int step = 0;  // control steps since reset
+  double time_s = 0.0;
+  vehicle_state ego{};
+  vehicle_controls ego_controls{};  // the controls applied in the last step
+  vehicle_state leader{};
+  vehicle_controls leader_controls{};
+  double leader_target_speed_mps = 0.0;  // leader_profile speed at time_s
+  std::vector<traffic_car> traffic;
+  track_projection ego_projection{};
+  track_projection leader_projection{};
+  bool collision = false;  // the ego's box overlaps another car's box (after the last step)
+  bool off_road = false;   // |ego centre offset| > road half width (after the last step)
+};
+
+// Car ahead of a point in a lane (the leader, a traffic car; never the ego itself).
+struct lane_neighbor {
+  bool present = false;
+  double gap_m = 0.0;  // bumper to bumper, >= 0 (overlapping cars read 0)
+  double speed_mps = 0.0;
+};
+
+// Pedals for a desired longitudinal acceleration: the force m a + drag + rolling resistance is asked
+// from the engine (throttle = force / full-load drive force in the current gear) or from the brakes
+// (brake = -force / max brake force). Throttle and brake are in [0, 1], never both > 0.
+void accel_to_pedals(const vehicle_params& params, const vehicle_state& state, double desired_accel_mps2,
+                     vehicle_controls& out) noexcept;
+
+// Steer command in [-1, 1] that keeps a car on the line at lateral offset lane_offset_m: Stanley on the
+// front-axle cross-track error plus the steady-state feed-forward atan(L kappa) + K v^2 kappa (kappa = the
+// lane's curvature, K = m / L (b / C_f - a / C_r) the understeer gradient). hint is updated.
+double lane_keeping_steer(const track& road, const vehicle_params& params, const stanley_params& gains,
+                          const vehicle_state& state, double lane_offset_m, std::size_t& hint);
+
+// True when two oriented boxes overlap (separating axis theorem on the four edge normals).
+bool boxes_overlap(const vehicle_box& a, const vehicle_box& b) noexcept;
+
+class world {
+ public:
+  // Builds the track; throws track_error for an unknown track name and std::invalid_argument for a
+  // config outside the documented ranges (e.g. ego_lane outside the track's lanes).
+  explicit world(world_config config);
+
+  // Places the cars: ego in ego_lane at ego_start_s_m, leader leader_gap_m ahead in the same lane, both
+  // at the leader profile's speed at t = 0 (gear: the highest one above the downshift rpm); traffic cars
+  // spread over the lap (car i near ego_s + (i + 1) lap / (n + 1), seeded jitter +-20 m) in seeded lanes
+  // other than ego_lane, at their seeded desired speeds. Streams: splitmix64_stream(seed, 1 + i).
+  void reset(std::uint64_t seed);
+  // One control step (20 ms, 10 x 2 ms substeps) with the ego's controls held.
+  void step(const vehicle_controls& ego_controls);
+
+  const world_state& state() const { return state_; }
+  const world_config& config() const { return config_; }
+  const track& road() const { return road_; }
+  std::uint64_t seed() const { return seed_; }
+
+  // Boxes of every car but the ego (leader first, then traffic), as of the last step or reset.
+  const std::vector<vehicle_box>& other_boxes() const { return boxes_; }
+  vehicle_box ego_box() const;
+  // Lane of the ego's centre (track::off_road_lane when off the road).
+  int ego_lane() const { return road_.lane_of(state_.ego_projection.offset_m); }
+  // Nearest car whose centre is ahead of the centre at s_m (within half a lap) in `lane`.
+  lane_neighbor car_ahead(int lane, double s_m) const;
+  // Nearest car whose centre is behind s_m in `lane` (gap from its front to the rear of a car at s_m).
+  lane_neighbor car_behind(int lane, double s_m) const;
+
+ private:
+  void refresh_derived();
+  double signed_ds(double from_s_m, double to_s_m) const;
+
+  world_config config_;
+  track road_;
+  std::uint64_t seed_ = 0;
+  world_state state_{};
+  std::size_t leader_front_hint_ = track::no_hint;
+  std::vector<vehicle_box> boxes_;
+  std::vector<double> traffic_accel_;  // scratch, sized at reset
+};
+
+}  // namespace cpsdrive::sim

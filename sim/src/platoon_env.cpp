@@ -1,0 +1,175 @@
+// cpsdrive::sim Gym-style platoon environment (sim/include/cpsdrive/sim/platoon_env.hpp).
+#include "cpsdrive/sim/platoon_env.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace cpsdrive::sim {
+
+namespace {
+
+struct action_entry {
+  double steer;
+  double throttle;
+  double brake;
+};
+
+constexpr std::array<action_entry, env_action_count> action_table{{
+    {0.25, 0.0, 0.5},
+    {0.25, 0.2, 0.0},
+    {0.25, 0.8, 0.0},
+    {0.0, 0.0, 0.5},
+    {0.0, 0.2, 0.0},
+    {0.0, 0.8, 0.0},
+    {-0.25, 0.0, 0.5},
+    {-0.25, 0.2, 0.0},
+    {-0.25, 0.8, 0.0},
+}};
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+float to_float(double v) {
+  return static_cast<float>(v);
+}
+
+}  // namespace
+
+vehicle_controls action_to_controls(int action) {
+  if (action < 0 || action >= env_action_count) {
+    throw std::invalid_argument("cpsdrive::sim platoon_env: action " + std::to_string(action) +
+                                " outside 0.." + std::to_string(env_action_count - 1));
+  }
+  const action_entry& e = action_table[static_cast<std::size_t>(action)];
+  vehicle_controls c{};
+  c.steer = e.steer;
+  c.throttle = e.throttle;
+  c.brake = e.brake;
+  c.shifting = gear_mode::automatic;
+  return c;
+}
+
+platoon_env::platoon_env(env_config config) : config_(std::move(config)), world_(config_.world) {
+  config_.reward.lane_half_width_m = 0.5 * world_.road().lane_width_m();
+  if (beams_.angles_rad.size() != observation_beams) {
+    throw std::logic_error("cpsdrive::sim platoon_env: default beams are not nine");
+  }
+  reset(config_.world.seed);
+}
+
+observation platoon_env::reset(std::uint64_t seed) {
+  world_.reset(seed);
+  prev_lane_ = world_.ego_lane();
+  since_lane_change_s_ = infinity;
+  done_ = false;
+  return current_observation();
+}
+
+observation platoon_env::current_observation() const {
+  const world_state& st = world_.state();
+  const track& road = world_.road();
+  std::array<double, observation_beams> ranges{};
+  sense_ranges(road, st.ego.x_m, st.ego.y_m, st.ego.yaw_rad, beams_, world_.other_boxes(), ranges);
+  observation obs{};
+  for (std::size_t i = 0; i < observation_beams; ++i) {
+    obs[i] = to_float(std::clamp(ranges[i] / obs_range_scale_m, 0.0, 1.0));
+  }
+  obs[9] = to_float(std::max(st.ego.vx_mps, 0.0) / obs_speed_scale_mps);
+  obs[10] =
+      to_float(std::clamp(std::isfinite(st.ego_controls.brake) ? st.ego_controls.brake : 0.0, 0.0, 1.0));
+  obs[11] = to_float(static_cast<double>(st.ego.gear) / obs_gear_scale);
+  obs[12] = to_float(st.ego_projection.offset_m / road.half_width_m());
+  const double heading_error =
+      std::remainder(st.ego.yaw_rad - st.ego_projection.heading_rad, 2.0 * std::numbers::pi);
+  obs[13] = to_float(std::clamp(heading_error / std::numbers::pi, -1.0, 1.0));
+  const lane_neighbor ahead = world_.car_ahead(world_.ego_lane(), st.ego_projection.s_m);
+  obs[14] = ahead.present ? to_float(std::clamp(ahead.gap_m / obs_gap_scale_m, 0.0, 1.0)) : 1.0F;
+  obs[15] = ahead.present
+                ? to_float(std::clamp((ahead.speed_mps - st.ego.vx_mps) / obs_rel_speed_scale_mps, -1.0, 1.0))
+                : 0.0F;
+  return obs;
+}
+
+step_result platoon_env::step(int action) {
+  return step_controls(action_to_controls(action));
+}
+
+step_result platoon_env::step_controls(const vehicle_controls& controls) {
+  if (done_) throw std::logic_error("cpsdrive::sim platoon_env: episode over, call reset()");
+  world_.step(controls);
+  const world_state& st = world_.state();
+  const track& road = world_.road();
+  const int lane = world_.ego_lane();
+  const double s_m = st.ego_projection.s_m;
+  since_lane_change_s_ += control_step_s;
+
+  reward_inputs in{};
+  in.ego_speed_mps = std::max(st.ego.vx_mps, 0.0);
+  in.target_speed_mps = st.leader_target_speed_mps;
+  const lane_neighbor ahead = world_.car_ahead(lane, s_m);
+  in.gap_m = ahead.present ? ahead.gap_m : infinity;
+  in.leader_speed_mps = ahead.present ? std::max(ahead.speed_mps, 0.0) : 0.0;
+  in.ego_accel_mps2 = st.ego.accel_long_mps2;
+  const bool lane_change =
+      prev_lane_ != track::off_road_lane && lane != track::off_road_lane && lane != prev_lane_;
+  if (lane_change) {
+    in.lane_change_started = true;
+    const lane_neighbor old_ahead = world_.car_ahead(prev_lane_, s_m);
+    const lane_neighbor behind = world_.car_behind(lane, s_m);
+    const double old_gap = old_ahead.present ? old_ahead.gap_m : infinity;
+    const double new_gap = in.gap_m;
+    in.lane_change_legitimate =
+        new_gap > old_gap && (!behind.present || behind.gap_m >= config_.lane_change_safe_gap_m);
+  }
+  in.time_since_last_lane_change_s = since_lane_change_s_;
+  in.crashed = st.collision || st.off_road;
+  const int centre_lane =
+      lane != track::off_road_lane ? lane : (st.ego_projection.offset_m > 0.0 ? road.lane_count() - 1 : 0);
+  in.lane_centre_offset_m = st.ego_projection.offset_m - road.lane_center_offset_m(centre_lane);
+
+  step_result r{};
+  r.info.reward = compute_reward(in, config_.reward);
+  r.reward = r.info.reward.total;
+  r.info.collision = st.collision;
+  r.info.off_road = st.off_road;
+  r.info.gap_m = in.gap_m;
+  r.info.speed_mps = st.ego.vx_mps;
+  r.info.lane = lane;
+  r.info.lane_change = lane_change;
+  r.info.step = st.step;
+  r.info.time_s = st.time_s;
+  const world_config& wc = world_.config();
+  r.terminated = (st.collision && wc.terminate_on_collision) || (st.off_road && wc.terminate_on_off_road);
+  r.truncated = !r.terminated && st.step >= wc.max_episode_steps;
+  r.obs = current_observation();
+
+  if (lane_change) since_lane_change_s_ = 0.0;
+  if (lane != track::off_road_lane) prev_lane_ = lane;
+  done_ = r.terminated || r.truncated;
+  return r;
+}
+
+platoon_env_batch::platoon_env_batch(const env_config& config, std::size_t count) {
+  envs_.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) envs_.emplace_back(config);
+}
+
+void platoon_env_batch::reset(std::span<const std::uint64_t> seeds, std::span<observation> out) {
+  if (seeds.size() != envs_.size() || out.size() != envs_.size()) {
+    throw std::invalid_argument("cpsdrive::sim platoon_env_batch: seeds/out size != batch size");
+  }
+  for (std::size_t i = 0; i < envs_.size(); ++i) out[i] = envs_[i].reset(seeds[i]);
+}
+
+void platoon_env_batch::step(std::span<const int> actions, std::span<step_result> out) {
+  if (actions.size() != envs_.size() || out.size() != envs_.size()) {
+    throw std::invalid_argument("cpsdrive::sim platoon_env_batch: actions/out size != batch size");
+  }
+  for (std::size_t i = 0; i < envs_.size(); ++i) out[i] = envs_[i].step(actions[i]);
+}
+
+}  // namespace cpsdrive::sim
