@@ -199,32 +199,26 @@ car_ref car_ref_at(const world_state& st, const track& road, std::size_t index) 
 }  // namespace
 
 lane_neighbor world::car_ahead(int lane, double s_m) const {
-  lane_neighbor best{};
-  double best_ds = 0.0;
-  const std::size_t count = state_.traffic.size() + 2;
-  for (std::size_t i = 1; i < count; ++i) {
-    const car_ref r = car_ref_at(state_, road_, i);
-    if (r.lane != lane) continue;
-    const double ds = signed_ds(s_m, r.s_m);
-    if (ds > 0.0 && (!best.present || ds < best_ds)) {
-      best = {true, std::max(0.0, ds - config_.car_length_m), r.speed_mps};
-      best_ds = ds;
-    }
-  }
-  return best;
+  return nearest_in_lane(lane, s_m, +1.0);
 }
 
 lane_neighbor world::car_behind(int lane, double s_m) const {
+  return nearest_in_lane(lane, s_m, -1.0);
+}
+
+// The nearest car (other than the ego) in `lane` ahead of s_m (direction +1) or behind it
+// (direction -1), with its bumper-to-bumper gap.
+lane_neighbor world::nearest_in_lane(int lane, double s_m, double direction) const {
   lane_neighbor best{};
-  double best_ds = 0.0;
+  double best_distance = 0.0;
   const std::size_t count = state_.traffic.size() + 2;
   for (std::size_t i = 1; i < count; ++i) {
     const car_ref r = car_ref_at(state_, road_, i);
     if (r.lane != lane) continue;
-    const double ds = signed_ds(s_m, r.s_m);
-    if (ds < 0.0 && (!best.present || ds > best_ds)) {
-      best = {true, std::max(0.0, -ds - config_.car_length_m), r.speed_mps};
-      best_ds = ds;
+    const double distance = direction * signed_ds(s_m, r.s_m);
+    if (distance > 0.0 && (!best.present || distance < best_distance)) {
+      best = {true, std::max(0.0, distance - config_.car_length_m), r.speed_mps};
+      best_distance = distance;
     }
   }
   return best;

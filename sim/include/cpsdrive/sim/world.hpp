@@ -124,6 +124,7 @@ class world {
  private:
   void refresh_derived();
   double signed_ds(double from_s_m, double to_s_m) const;
+  lane_neighbor nearest_in_lane(int lane, double s_m, double direction) const;
 
   world_config config_;
   track road_;
