@@ -66,8 +66,6 @@ struct layer_dims {
   static constexpr unsigned n_in = C::dims[L];
   static constexpr unsigned n_out = C::dims[L + 1];
   static constexpr bool is_output = (L + 1 == C::n_layers);
-  static constexpr unsigned n_weights = n_in * n_out;
-  static constexpr unsigned n_params = n_weights + n_out;  // weights then biases
   using in_t = typename pick_type<L == 0, typename C::in_t, typename C::act_t>::type;
   using out_t = typename pick_type<is_output, typename C::q_t, typename C::act_t>::type;
 };
@@ -75,22 +73,9 @@ struct layer_dims {
 // Sizes of the whole network.
 template <class C>
 struct qnet_dims {
-  static constexpr unsigned n_in = C::dims[0];
-  static constexpr unsigned n_actions = C::dims[C::n_layers];
-
   static constexpr unsigned n_params() {
     unsigned n = 0;
     for (unsigned l = 0; l < C::n_layers; ++l) n += C::dims[l] * C::dims[l + 1] + C::dims[l + 1];
-    return n;
-  }
-  static constexpr unsigned max_width() {
-    unsigned m = 0;
-    for (unsigned l = 0; l <= C::n_layers; ++l) m = C::dims[l] > m ? C::dims[l] : m;
-    return m;
-  }
-  static constexpr unsigned n_macs() {  // multiply-accumulates of one forward pass
-    unsigned n = 0;
-    for (unsigned l = 0; l < C::n_layers; ++l) n += C::dims[l] * C::dims[l + 1];
     return n;
   }
   // A signature of the layout (sizes and widths) stored in weight images, so that weights of
