@@ -1,5 +1,5 @@
 # cpsdrive: hardware/software co-design platform for an FPGA-based autonomous-driving ECU.
-# One CMake project; each top-level folder is one box of docs/../ARCHITECTURE (see README).
+# One CMake project; each top-level folder is one box of the architecture (README.md, "What is here").
 cmake_minimum_required(VERSION 3.25)
 project(cpsdrive VERSION 0.1.0 LANGUAGES CXX)
 
@@ -20,6 +20,7 @@ include(CpsdriveDependencies)
 enable_testing()
 include(CpsdriveTesting)
 
+add_subdirectory(base)
 add_subdirectory(hls)
 add_subdirectory(sim)
 add_subdirectory(firmware)

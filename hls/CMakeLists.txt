@@ -22,18 +22,27 @@ cpsdrive_warnings(cpsdrive_hls_top)
 # The float golden model (Eigen): host-side reference, never synthesized.
 add_library(cpsdrive_golden INTERFACE)
 target_include_directories(cpsdrive_golden INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/golden/include)
-target_link_libraries(cpsdrive_golden INTERFACE cpsdrive_hls Eigen3::Eigen)
+target_link_libraries(cpsdrive_golden INTERFACE cpsdrive_hls cpsdrive_base Eigen3::Eigen)
+
+# Tools beside the kernel, never synthesized and not part of its public headers: the analytic FPGA
+# estimate (tools/include/cpsdrive/hls_tools/fpga_estimate.hpp).
+add_library(cpsdrive_hls_tools INTERFACE)
+target_include_directories(cpsdrive_hls_tools INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tools/include)
+target_link_libraries(cpsdrive_hls_tools INTERFACE cpsdrive_hls)
 
 # The Vitis-style C-simulation test bench: a plain main that returns 0 only on pass.
 add_executable(cpsdrive-hls-csim tb/ddqn_csim_tb.cpp)
-target_link_libraries(cpsdrive-hls-csim PRIVATE cpsdrive_hls_top cpsdrive_golden)
+target_link_libraries(cpsdrive-hls-csim PRIVATE cpsdrive_hls_top cpsdrive_golden cpsdrive_hls_tools)
 cpsdrive_warnings(cpsdrive-hls-csim)
 
 # The analytic FPGA estimate of the default network, as a table.
 add_executable(cpsdrive-hls-estimate tools/fpga_estimate_main.cpp)
-target_link_libraries(cpsdrive-hls-estimate PRIVATE cpsdrive_hls)
+target_link_libraries(cpsdrive-hls-estimate PRIVATE cpsdrive_hls_tools)
 cpsdrive_warnings(cpsdrive-hls-estimate)
 
+# Google Benchmark program of hls/: fixed-point kernel against the float model (docs/hls-kernel.md).
 if(CPSDRIVE_BUILD_BENCHMARKS)
-  include(bench/benchmarks.cmake OPTIONAL)
+  add_executable(cpsdrive-hls-bench bench/bench_qnet.cpp)
+  target_link_libraries(cpsdrive-hls-bench PRIVATE cpsdrive_golden benchmark::benchmark)
+  cpsdrive_warnings(cpsdrive-hls-bench)
 endif()

@@ -1,10 +1,12 @@
-# host/: everything on the Linux side. Headers are included relative to this folder
-# ("scr/scr_server.hpp", "cli/args.hpp").
+# host/: everything on the Linux side. Libraries keep their public headers under
+# include/cpsdrive/host/<part>/ and their sources under src/<part>/; the CLI program (cli/) is an
+# application and keeps its private headers beside its sources.
 
-# The TORCS scr_server protocol over UDP (scr/scr_server.hpp), on the sim/ codec and bridge.
-add_library(cpsdrive_host_scr STATIC scr/scr_server.cpp)
-target_include_directories(cpsdrive_host_scr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cpsdrive_host_scr PUBLIC cpsdrive_sim_scr_bridge PRIVATE Boost::headers Threads::Threads)
+# The TORCS scr_server protocol (include/cpsdrive/host/scr/): the message codec, the bridge between
+# the simulated world and scr_server's sensors and controls, and the UDP server (Boost.Asio).
+add_library(cpsdrive_host_scr STATIC src/scr/scr_codec.cpp src/scr/scr_bridge.cpp src/scr/scr_server.cpp)
+target_include_directories(cpsdrive_host_scr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(cpsdrive_host_scr PUBLIC cpsdrive_sim_env cpsdrive_base PRIVATE Boost::headers Threads::Threads)
 cpsdrive_warnings(cpsdrive_host_scr)
 
 # The shared argument parser of the CLI subcommands.

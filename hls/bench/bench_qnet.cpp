@@ -31,7 +31,7 @@ struct fixture {
     for (unsigned n = 0; n < n_bench_states; ++n) {
       Eigen::VectorXf x(n_in);
       for (unsigned i = 0; i < n_in; ++i) {
-        states[n][i] = rng.uniform(-1.0, 1.0);
+        states[n][i] = rng.next_uniform(-1.0, 1.0);
         x[i] = static_cast<float>(states[n][i].to_double());
       }
       fstates.push_back(x);
@@ -44,9 +44,9 @@ struct fixture {
         batch.state[k][i] = states[k][i];
         batch.next_state[k][i] = states[k + 1][i];
       }
-      batch.action[k] = rng.below(n_actions);
+      batch.action[k] = rng.next_below(n_actions);
       fbatch[k].action = batch.action[k];
-      batch.reward[k] = rng.uniform(-1.0, 1.0);
+      batch.reward[k] = rng.next_uniform(-1.0, 1.0);
       fbatch[k].reward = static_cast<float>(batch.reward[k].to_double());
       batch.done[k] = 0;
     }

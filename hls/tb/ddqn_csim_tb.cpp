@@ -23,7 +23,7 @@
 #include "cpsdrive/golden/error_bound.hpp"
 #include "cpsdrive/golden/fixed_bridge.hpp"
 #include "cpsdrive/hls/ddqn_top.hpp"
-#include "cpsdrive/hls/fpga_estimate.hpp"
+#include "cpsdrive/hls_tools/fpga_estimate.hpp"
 
 namespace {
 
@@ -129,7 +129,7 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 void random_state(golden::splitmix64& rng, ddqn_in_t out[DDQN_N_IN], golden_net::vector& ref) {
   ref.resize(DDQN_N_IN);
   for (unsigned i = 0; i < DDQN_N_IN; ++i) {
-    out[i] = rng.uniform(-1.0, 1.0);
+    out[i] = rng.next_uniform(-1.0, 1.0);
     ref[i] = static_cast<float>(out[i].to_double());  // the golden model sees the same input
   }
 }
@@ -190,9 +190,9 @@ int main(int argc, char** argv) {
   for (unsigned n = 0; n < batch; ++n) {
     random_state(rng, acc.state[n], fb[n].state);
     random_state(rng, acc.next_state[n], fb[n].next_state);
-    acc.action[n] = rng.below(DDQN_N_ACTIONS);
-    acc.reward[n] = rng.uniform(-1.0, 1.0);
-    acc.done[n] = rng.below(8) == 0 ? 1 : 0;
+    acc.action[n] = rng.next_below(DDQN_N_ACTIONS);
+    acc.reward[n] = rng.next_uniform(-1.0, 1.0);
+    acc.done[n] = rng.next_below(8) == 0 ? 1 : 0;
     fb[n].action = acc.action[n];
     fb[n].reward = static_cast<float>(acc.reward[n].to_double());
     fb[n].done = acc.done[n] != 0;

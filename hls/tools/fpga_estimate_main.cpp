@@ -1,10 +1,10 @@
 // fpga_estimate_main.cpp - prints the analytic FPGA estimate of the default DDQN network
-// (hls/include/cpsdrive/hls/fpga_estimate.hpp) as a Markdown table, for the docs.
+// (hls/tools/include/cpsdrive/hls_tools/fpga_estimate.hpp) as a Markdown table, for the docs.
 // Usage: cpsdrive-hls-estimate        (no options)
 #include <cstdio>
 #include <initializer_list>
 
-#include "cpsdrive/hls/fpga_estimate.hpp"
+#include "cpsdrive/hls_tools/fpga_estimate.hpp"
 
 int main(int argc, char** argv) {
   using namespace cpsdrive::hls;

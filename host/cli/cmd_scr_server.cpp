@@ -14,7 +14,7 @@
 #include "cli/command.hpp"
 #include "cpsdrive/sim/conditions.hpp"
 #include "cpsdrive/sim/track.hpp"
-#include "scr/scr_server.hpp"
+#include "cpsdrive/host/scr/scr_server.hpp"
 
 namespace cpsdrive::cli {
 namespace {
@@ -75,8 +75,8 @@ int run_scr_server(std::span<const std::string_view> args) {
   o.max_steps = p.unsigned_integer("max-steps");
   o.answer_timeout = std::chrono::milliseconds(p.integer("timeout-ms", 0, 60000));
   const std::vector<std::string> gearboxes{"manual", "auto"};
-  o.gearbox = p.choice("gearbox", gearboxes) == "auto" ? sim::scr::scr_gearbox::automatic
-                                                       : sim::scr::scr_gearbox::manual;
+  o.gearbox = p.choice("gearbox", gearboxes) == "auto" ? host::scr::scr_gearbox::automatic
+                                                       : host::scr::scr_gearbox::manual;
   const std::vector<std::string> seeds{"same", "next"};
   o.on_restart =
       p.choice("restart-seed", seeds) == "next" ? host::restart_seed::next : host::restart_seed::same;

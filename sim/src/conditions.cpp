@@ -5,15 +5,14 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "cpsdrive/sim/rng.hpp"
+#include "cpsdrive/base/require.hpp"
+#include "cpsdrive/base/splitmix64.hpp"
 
 namespace cpsdrive::sim {
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(std::string("cpsdrive::sim conditions_config: ") + what);
-}
+constexpr base::arg_check require{"cpsdrive::sim conditions_config"};
 
 bool probability(double p) {
   return std::isfinite(p) && p >= 0.0 && p <= 1.0;
@@ -89,7 +88,7 @@ void validate(const conditions_config& c) {
 
 episode_conditions resolve_conditions(const conditions_config& c, std::uint64_t seed) {
   validate(c);
-  splitmix64 rng = splitmix64_stream(seed, conditions_stream_id);
+  base::splitmix64 rng = base::splitmix64_stream(seed, conditions_stream_id);
   const auto weather_draw = static_cast<int>(rng.next() % static_cast<std::uint64_t>(weather_count));
   const double sigma_draw = rng.next_uniform(0.0, c.random_max_range_sigma_m);
   const double dropout_draw = rng.next_uniform(0.0, c.random_max_dropout_probability);

@@ -4,7 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "cpsdrive/sim/atomic_file.hpp"
+#include "cpsdrive/base/atomic_file.hpp"
+
 
 namespace cpsdrive::sim {
 
@@ -19,7 +20,7 @@ demonstration_summary record_demonstration(platoon_env& env, reference_driver& d
                                            int steps, const std::filesystem::path& csv_path,
                                            const demonstration_progress& progress, int progress_every) {
   if (steps <= 0) throw std::invalid_argument("cpsdrive::sim record_demonstration: steps must be > 0");
-  atomic_file out(csv_path, "cpsdrive::sim demonstration log");
+  base::atomic_file out(csv_path, "cpsdrive::sim demonstration log");
   std::FILE* f = out.get();
   std::fprintf(f, "%s\n", demonstration_csv_header().c_str());
 

@@ -6,13 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "cpsdrive/base/require.hpp"
+
 namespace cpsdrive::sim {
 
 namespace {
 
-void require(bool ok, const char* field, const char* rule) {
-  if (!ok) throw std::invalid_argument(std::string("idm_params.") + field + " must be " + rule);
-}
+constexpr base::arg_check require{"idm_params"};
 
 double forward_speed(double speed_mps) {
   return std::max(0.0, speed_mps);

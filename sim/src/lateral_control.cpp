@@ -7,20 +7,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "cpsdrive/base/angle.hpp"
+#include "cpsdrive/base/require.hpp"
+
 namespace cpsdrive::sim {
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(std::string(what));
-}
+constexpr base::arg_check require{"cpsdrive::sim lateral_control"};
 
 double clamp_steer(double steer_rad, double max_steer_rad) {
   return std::clamp(steer_rad, -max_steer_rad, max_steer_rad);
-}
-
-double wrap_pi(double angle_rad) {
-  return std::remainder(angle_rad, 2.0 * std::numbers::pi);  // in [-pi, pi]
 }
 
 }  // namespace
@@ -47,7 +44,7 @@ double stanley_steer_rad(const stanley_params& p, double heading_error_rad, doub
   require(std::isfinite(p.max_steer_rad) && p.max_steer_rad > 0.0,
           "stanley_params.max_steer_rad must be > 0");
   const double speed = std::max(0.0, speed_mps) + p.softening_speed_mps;
-  const double steer = wrap_pi(heading_error_rad) + std::atan(p.gain_k * cross_track_error_m / speed);
+  const double steer = base::wrap_pi(heading_error_rad) + std::atan(p.gain_k * cross_track_error_m / speed);
   return clamp_steer(steer, p.max_steer_rad);
 }
 

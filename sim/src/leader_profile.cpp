@@ -6,7 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "cpsdrive/sim/rng.hpp"
+#include "cpsdrive/base/require.hpp"
+#include "cpsdrive/base/splitmix64.hpp"
 
 namespace cpsdrive::sim {
 
@@ -14,9 +15,7 @@ namespace {
 
 constexpr double two_pi = 2.0 * std::numbers::pi;
 
-void require(bool ok, const char* field, const char* rule) {
-  if (!ok) throw std::invalid_argument(std::string("leader_profile_params.") + field + " must be " + rule);
-}
+constexpr base::arg_check require{"leader_profile_params"};
 
 bool finite(double x) {
   return std::isfinite(x);
@@ -29,7 +28,7 @@ double braking_offset_mps(const leader_profile_params& p) {
 }
 
 std::array<double, leader_wave_count> wave_phases_rad(std::uint64_t seed) {
-  splitmix64 rng(seed);
+  base::splitmix64 rng(seed);
   std::array<double, leader_wave_count> phases{};
   for (double& phase : phases) phase = two_pi * rng.next_unit();
   return phases;
@@ -79,7 +78,7 @@ void validate(const leader_profile_params& p) {
 leader_braking_event leader_braking_event_in_slot(const leader_profile_params& p, std::uint64_t seed,
                                                   std::int64_t slot_index) {
   validate(p);
-  splitmix64 rng = splitmix64_stream(seed, static_cast<std::uint64_t>(slot_index));
+  base::splitmix64 rng = base::splitmix64_stream(seed, static_cast<std::uint64_t>(slot_index));
   const double u_present = rng.next_unit();
   const double u_start = rng.next_unit();
   const double u_depth = rng.next_unit();

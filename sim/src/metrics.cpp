@@ -6,13 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "cpsdrive/base/require.hpp"
+
 namespace cpsdrive::sim {
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(std::string("cpsdrive::sim metrics: ") + what);
-}
+constexpr base::arg_check require{"cpsdrive::sim metrics"};
 
 double clamp_unit(double x) {
   return std::clamp(x, -1.0, 1.0);

@@ -5,13 +5,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "cpsdrive/base/require.hpp"
+
 namespace cpsdrive::sim {
 
 namespace {
 
-void require(bool ok, const char* field, const char* rule) {
-  if (!ok) throw std::invalid_argument(std::string("mobil_params.") + field + " must be " + rule);
-}
+constexpr base::arg_check require{"mobil_params"};
 
 // Bumper-to-bumper gap from `follower` to `leader` once the ego (between them) has left.
 double gap_across_ego_m(const mobil_neighbor& follower, double ego_length_m, const mobil_neighbor& leader) {

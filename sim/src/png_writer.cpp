@@ -3,7 +3,6 @@
 // longjmp, so no C++ object ever lives across a setjmp.
 #include "cpsdrive/sim/png_writer.hpp"
 
-#include "cpsdrive/sim/atomic_file.hpp"
 
 #include <png.h>
 
@@ -12,6 +11,8 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+
+#include "cpsdrive/base/atomic_file.hpp"
 
 namespace cpsdrive::sim {
 
@@ -29,7 +30,7 @@ std::string errno_text(int err) {
 
 void write_png(const image& img, const std::string& path, png_sync sync) {
   if (img.empty()) fail("write_png: cannot write", path, "the image is empty (0 pixels)");
-  atomic_file out(path, "write_png");
+  base::atomic_file out(path, "write_png");
   std::string reason;
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
@@ -40,7 +41,7 @@ void write_png(const image& img, const std::string& path, png_sync sync) {
     reason = std::string("libpng: ") + png.message;
   }
   png_image_free(&png);
-  out.commit(sync == png_sync::fsync ? file_sync::fsync : file_sync::none, reason);
+  out.commit(sync == png_sync::fsync ? base::file_sync::fsync : base::file_sync::none, reason);
 }
 
 image read_png(const std::string& path) {

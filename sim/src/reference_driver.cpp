@@ -7,13 +7,13 @@
 #include <string>
 #include <utility>
 
+#include "cpsdrive/base/require.hpp"
+
 namespace cpsdrive::sim {
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(std::string("cpsdrive::sim reference_driver_params: ") + what);
-}
+constexpr base::arg_check require{"cpsdrive::sim reference_driver_params"};
 
 }  // namespace
 

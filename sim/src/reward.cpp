@@ -6,13 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "cpsdrive/base/require.hpp"
+
 namespace cpsdrive::sim {
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(std::string("cpsdrive::sim reward: ") + what);
-}
+constexpr base::arg_check require{"cpsdrive::sim reward"};
 
 bool finite_non_negative(double x) {
   return std::isfinite(x) && x >= 0.0;

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "cpsdrive/base/normal_draw.hpp"
+
 namespace cpsdrive::sim {
 
 namespace {
@@ -99,10 +101,11 @@ void sense_ranges(const track& road, double x_m, double y_m, double yaw_rad, con
   }
 }
 
-void apply_range_noise(std::span<double> ranges, const sensor_noise& noise, splitmix64& rng,
+void apply_range_noise(std::span<double> ranges, const sensor_noise& noise, base::splitmix64& rng,
                        double max_range_m) noexcept {
   const double effective_max = max_range_m * std::clamp(noise.range_scale, 0.0, 1.0);
   for (double& r : ranges) {
+    // Three uniforms per beam whatever happens to it, so the stream's position never depends on values.
     const double u_drop = rng.next_unit();
     const double u1 = 1.0 - rng.next_unit();  // (0, 1]: log is finite
     const double u2 = rng.next_unit();
@@ -110,7 +113,7 @@ void apply_range_noise(std::span<double> ranges, const sensor_noise& noise, spli
       r = effective_max;
       continue;
     }
-    const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * pi * u2);
+    const double z = base::box_muller(u1, u2);
     r = std::clamp(std::min(r, effective_max) + noise.range_sigma_m * z, 0.0, effective_max);
   }
 }

@@ -10,6 +10,8 @@
 #include <string>
 #include <utility>
 
+#include "cpsdrive/base/angle.hpp"
+
 namespace cpsdrive::sim {
 namespace {
 
@@ -19,12 +21,6 @@ constexpr double two_pi = 2.0 * std::numbers::pi;
 constexpr double inside_m = 1e-9;
 // Rays ignore hits closer than this (a ray starting on an edge does not hit that edge).
 constexpr double ray_min_m = 1e-9;
-
-double wrap_pi(double a) {
-  a = std::remainder(a, two_pi);  // [-pi, pi]
-  if (a <= -pi) a += two_pi;
-  return a;
-}
 
 double cross(double ax, double ay, double bx, double by) {
   return ax * by - ay * bx;
@@ -121,14 +117,14 @@ track::track(track_spec spec) : spec_(std::move(spec)) {
   length_m_ = s;
 
   closure_gap_m_ = std::hypot(pose.x_m - spec_.start.x_m, pose.y_m - spec_.start.y_m);
-  closure_gap_rad_ = std::abs(wrap_pi(pose.heading_rad - spec_.start.heading_rad));
+  closure_gap_rad_ = std::abs(base::wrap_pi(pose.heading_rad - spec_.start.heading_rad));
   if (!(closure_gap_m_ <= track_closure_tolerance_m) || !(closure_gap_rad_ <= track_closure_tolerance_rad)) {
     throw track_error(
         who +
         fmt(" does not close: it ends at (%.3f m, %.3f m, %.5f rad), the start is (%.3f m, %.3f m, "
             "%.5f rad)",
-            pose.x_m, pose.y_m, wrap_pi(pose.heading_rad), spec_.start.x_m, spec_.start.y_m,
-            wrap_pi(spec_.start.heading_rad)) +
+            pose.x_m, pose.y_m, base::wrap_pi(pose.heading_rad), spec_.start.x_m, spec_.start.y_m,
+            base::wrap_pi(spec_.start.heading_rad)) +
         fmt(": gap %.3f m and %.5f rad (tolerance %g m, %g rad)", closure_gap_m_, closure_gap_rad_,
             track_closure_tolerance_m, track_closure_tolerance_rad));
   }
@@ -153,7 +149,7 @@ pose2 track::pose_at(double s_m, double offset_m) const {
   const double s = wrap_s(s_m);
   const std::size_t i = segment_at(s);
   pose2 p = segment_pose(segments_[i], s - segments_[i].start_s_m, offset_m);
-  p.heading_rad = wrap_pi(p.heading_rad);
+  p.heading_rad = base::wrap_pi(p.heading_rad);
   return p;
 }
 
@@ -211,7 +207,7 @@ track_projection track::make_projection(std::size_t index, double u_m, double of
     p.segment = 0;
   }
   p.offset_m = offset_m;
-  p.heading_rad = wrap_pi(seg.start.heading_rad + seg.curvature_per_m * u);
+  p.heading_rad = base::wrap_pi(seg.start.heading_rad + seg.curvature_per_m * u);
   p.curvature_per_m = segments_[p.segment].curvature_per_m;
   return p;
 }

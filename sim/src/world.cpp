@@ -10,7 +10,10 @@
 
 #include "cpsdrive/sim/sensors.hpp"
 
-#include "cpsdrive/sim/rng.hpp"
+#include "cpsdrive/base/angle.hpp"
+#include "cpsdrive/base/normal_draw.hpp"
+#include "cpsdrive/base/require.hpp"
+#include "cpsdrive/base/splitmix64.hpp"
 
 namespace cpsdrive::sim {
 
@@ -18,13 +21,7 @@ namespace {
 
 constexpr double two_pi = 2.0 * std::numbers::pi;
 
-double wrap_angle(double a_rad) {
-  return std::remainder(a_rad, two_pi);
-}
-
-void require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(std::string("cpsdrive::sim world: ") + what);
-}
+constexpr base::arg_check require{"cpsdrive::sim world"};
 
 // Half extent of a box along the unit axis (ux, uy).
 double half_extent(const vehicle_box& b, double ux, double uy) noexcept {
@@ -84,7 +81,7 @@ double lane_keeping_steer(const track& road, const vehicle_params& p, const stan
   const track_projection proj = road.project(fx, fy, hint);
   hint = proj.segment;
   const double cross_track_m = lane_offset_m - proj.offset_m;  // > 0: the lane is to the car's left
-  const double heading_error_rad = wrap_angle(proj.heading_rad - state.yaw_rad);
+  const double heading_error_rad = base::wrap_pi(proj.heading_rad - state.yaw_rad);
   const double denom = 1.0 - proj.curvature_per_m * lane_offset_m;
   const double lane_curvature = denom > 0.0 ? proj.curvature_per_m / denom : proj.curvature_per_m;
   const double wheelbase_m = p.cg_to_front_axle_m + p.cg_to_rear_axle_m;
@@ -204,10 +201,10 @@ void world::reset(std::uint64_t seed) {
 
   const auto n = static_cast<std::size_t>(c.traffic_cars);
   state_.traffic.assign(n, traffic_car{});
-  traffic_rng_.assign(n, splitmix64{0});
+  traffic_rng_.assign(n, base::splitmix64{0});
   const double lap_m = road_.length_m();
   for (std::size_t i = 0; i < n; ++i) {
-    splitmix64 rng = splitmix64_stream(seed, 1 + i);
+    base::splitmix64 rng = base::splitmix64_stream(seed, 1 + i);
     traffic_car& car = state_.traffic[i];
     const double spacing_m = lap_m / static_cast<double>(n + 1);
     car.s_m = road_.wrap_s(c.ego_start_s_m + static_cast<double>(i + 1) * spacing_m +
@@ -226,7 +223,7 @@ void world::reset(std::uint64_t seed) {
   boxes_.assign(n + 1, vehicle_box{});
   slots_.assign(n + 2, car_slot{});
   traffic_accel_.assign(n, 0.0);
-  sensor_rng_ = splitmix64_stream(seed, sensor_stream_id);
+  sensor_rng_ = base::splitmix64_stream(seed, sensor_stream_id);
   command_queue_.assign(static_cast<std::size_t>(state_.conditions.actuation_delay_steps) + 1,
                         vehicle_controls{});
   command_head_ = 0;
@@ -423,10 +420,8 @@ void world::sense_ego_ranges(const range_beams& beams, std::span<double> out) {
 }
 
 double world::sense_ego_speed_mps() {
-  // Box-Muller; both uniforms are drawn whatever sigma is, so the stream's use is fixed per call.
-  const double u1 = 1.0 - sensor_rng_.next_unit();  // (0, 1]
-  const double u2 = sensor_rng_.next_unit();
-  const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(two_pi * u2);
+  // Drawn whatever sigma is, so the stream's use is fixed per call.
+  const double z = base::next_standard_normal(sensor_rng_);
   return std::max(0.0, state_.ego.vx_mps + state_.conditions.speed_sensor_sigma_mps * z);
 }
 

@@ -2,7 +2,7 @@
 // network's latency goal (<= 1 us per inference at 200 MHz).
 #include <catch2/catch.hpp>
 
-#include "cpsdrive/hls/fpga_estimate.hpp"
+#include "cpsdrive/hls_tools/fpga_estimate.hpp"
 
 using namespace cpsdrive::hls;
 

@@ -26,14 +26,14 @@ struct twin_batch {
       ref[k].state.resize(n_in);
       ref[k].next_state.resize(n_in);
       for (unsigned i = 0; i < n_in; ++i) {
-        fixed.state[k][i] = rng.uniform(-1.0, 1.0);
-        fixed.next_state[k][i] = rng.uniform(-1.0, 1.0);
+        fixed.state[k][i] = rng.next_uniform(-1.0, 1.0);
+        fixed.next_state[k][i] = rng.next_uniform(-1.0, 1.0);
         ref[k].state[i] = static_cast<Scalar>(fixed.state[k][i].to_double());
         ref[k].next_state[i] = static_cast<Scalar>(fixed.next_state[k][i].to_double());
       }
-      fixed.action[k] = rng.below(C::dims[C::n_layers]);
-      fixed.reward[k] = rng.uniform(-reward_scale, reward_scale);
-      fixed.done[k] = rng.below(4) == 0 ? 1 : 0;
+      fixed.action[k] = rng.next_below(C::dims[C::n_layers]);
+      fixed.reward[k] = rng.next_uniform(-reward_scale, reward_scale);
+      fixed.done[k] = rng.next_below(4) == 0 ? 1 : 0;
       ref[k].action = fixed.action[k];
       ref[k].reward = static_cast<Scalar>(fixed.reward[k].to_double());
       ref[k].done = fixed.done[k] != 0;

@@ -32,7 +32,7 @@ TEST_CASE("default network: Q error within the documented bound and argmax agree
     golden::qnet_float<float>::vector x(16);
     for (unsigned n = 0; n < n_states; ++n) {
       for (unsigned i = 0; i < 16; ++i) {
-        s[i] = rng.uniform(-1.0, 1.0);
+        s[i] = rng.next_uniform(-1.0, 1.0);
         x[i] = static_cast<float>(s[i].to_double());
       }
       C::q_t q[9];

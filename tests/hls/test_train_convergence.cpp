@@ -60,7 +60,7 @@ TEST_CASE("fixed-point DDQN on the chain walk converges to Q* like the float mod
   double fx_loss = 0, fl_loss = 0;
   for (unsigned t = 0; t < steps; ++t) {
     for (unsigned k = 0; k < batch; ++k) {
-      const chain_transition& tr = replay[rng.below(static_cast<std::uint32_t>(replay.size()))];
+      const chain_transition& tr = replay[rng.next_below(static_cast<std::uint32_t>(replay.size()))];
       fb[k].state = Eigen::VectorXd::Zero(6);
       fb[k].next_state = Eigen::VectorXd::Zero(6);
       fb[k].state[tr.s] = 1.0;

@@ -1,71 +1,56 @@
-# Tests of host/. The SCR server's are labelled sim: they are the simulator's SCR interface
-# (`ctest -L sim` runs them with the rest of the simulator).
-
-# The bridge between the world and the SCR messages (pure functions).
-cpsdrive_add_catch_test(sim_scr_bridge_tests LABEL sim
-  SOURCES test_scr_bridge.cpp
-  LIBS cpsdrive_sim_scr_bridge)
-
-# The UDP server, over real loopback datagrams from a plain POSIX test client.
-cpsdrive_add_catch_test(sim_scr_server_tests LABEL sim
-  SOURCES test_scr_server.cpp scr_test_client.cpp
-  LIBS cpsdrive_host_scr)
-target_include_directories(sim_scr_server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-
-# The real `cpsdrive scr-server` program driven by an independent snakeoil-style Python client.
-cpsdrive_add_program_test(scr_server_snakeoil_client LABEL sim
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scr_snakeoil_client.py $<TARGET_FILE:cpsdrive> 400)
+# Tests of host/: the SCR protocol (scr/, label scr) and the cpsdrive CLI's commands (label cli).
+add_subdirectory(scr)
 
 # Command-line errors: exit non-zero (2) with a message naming the problem.
-cpsdrive_add_expected_failure(scr_server_port_not_a_number LABEL sim
+cpsdrive_add_expected_failure(scr_server_port_not_a_number LABEL cli
   REGEX "--port'?: 'abc' is not an integer"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --port abc)
-cpsdrive_add_expected_failure(scr_server_port_out_of_range LABEL sim
+cpsdrive_add_expected_failure(scr_server_port_out_of_range LABEL cli
   REGEX "--port'?: 70000 is out of range 0\\.\\.65535"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --port 70000)
-cpsdrive_add_expected_failure(scr_server_unknown_option LABEL sim
+cpsdrive_add_expected_failure(scr_server_unknown_option LABEL cli
   REGEX "unknown option '--frobnicate'"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --frobnicate 1)
-cpsdrive_add_expected_failure(cli_unknown_command LABEL sim
+cpsdrive_add_expected_failure(cli_unknown_command LABEL cli
   REGEX "unknown command 'teleport'"
   COMMAND $<TARGET_FILE:cpsdrive> teleport)
-cpsdrive_add_expected_failure(scr_server_unknown_track LABEL sim
+cpsdrive_add_expected_failure(scr_server_unknown_track LABEL cli
   REGEX "--track'?: unknown value 'moon' \\(one of: oval, road\\)"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --track moon)
-cpsdrive_add_expected_failure(scr_server_missing_value LABEL sim
+cpsdrive_add_expected_failure(scr_server_missing_value LABEL cli
   REGEX "'--seed' needs a value"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --seed)
-cpsdrive_add_expected_failure(scr_server_bad_bind_address LABEL sim
+cpsdrive_add_expected_failure(scr_server_bad_bind_address LABEL cli
   REGEX "invalid bind address '999\\.1\\.1\\.1'"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --port 0 --bind 999.1.1.1)
 
 # `cpsdrive render`: a short episode into the build folder (frames + overview), and its usage errors.
-cpsdrive_add_program_test(render_runs LABEL sim
+cpsdrive_add_program_test(render_runs LABEL cli
   COMMAND $<TARGET_FILE:cpsdrive> render --steps 50 --every 10 --size 320x240 --track road --weather rain
           --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/render-out)
-cpsdrive_add_expected_failure(render_rejects_bad_flag LABEL sim
+cpsdrive_add_expected_failure(render_rejects_bad_flag LABEL cli
   REGEX "unknown option '--bogus'"
   COMMAND $<TARGET_FILE:cpsdrive> render --bogus)
-cpsdrive_add_expected_failure(render_rejects_bad_size LABEL sim
+cpsdrive_add_expected_failure(render_rejects_bad_size LABEL cli
   REGEX "option '--size': expected WxH"
   COMMAND $<TARGET_FILE:cpsdrive> render --size 640)
-cpsdrive_add_expected_failure(render_rejects_bad_weather LABEL sim
+cpsdrive_add_expected_failure(render_rejects_bad_weather LABEL cli
   REGEX "option '--weather': unknown value 'snow' \\(one of: clear, rain, fog\\)"
   COMMAND $<TARGET_FILE:cpsdrive> render --weather snow)
-cpsdrive_add_expected_failure(render_rejects_bad_mpp LABEL sim
+cpsdrive_add_expected_failure(render_rejects_bad_mpp LABEL cli
   REGEX "option '--mpp': 'x1' is not a number"
   COMMAND $<TARGET_FILE:cpsdrive> render --mpp x1)
 
 # `cpsdrive drive`: a demonstration log of 200 steps, then its CSV is checked by an independent reader.
-cpsdrive_add_program_test(drive_writes_demonstration LABEL sim
+cpsdrive_add_program_test(drive_writes_demonstration LABEL cli
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_demonstration.py $<TARGET_FILE:cpsdrive>
           ${CMAKE_CURRENT_BINARY_DIR}/demonstration.csv)
-cpsdrive_add_expected_failure(drive_rejects_unwritable_path LABEL sim
+cpsdrive_add_expected_failure(drive_rejects_unwritable_path LABEL cli
   REGEX "no-such-folder/x\\.csv': cannot create .*No such file or directory"
   COMMAND $<TARGET_FILE:cpsdrive> drive --steps 10 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/no-such-folder/x.csv)
-cpsdrive_add_expected_failure(drive_rejects_bad_delay LABEL sim
+cpsdrive_add_expected_failure(drive_rejects_bad_delay LABEL cli
   REGEX "option '--delay': 51 is out of range 0\\.\\.50"
   COMMAND $<TARGET_FILE:cpsdrive> drive --delay 51)
-cpsdrive_add_expected_failure(scr_server_unknown_weather LABEL sim
+cpsdrive_add_expected_failure(scr_server_unknown_weather LABEL cli
   REGEX "option '--weather': unknown value 'snow' \\(one of: clear, rain, fog, random\\)"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --weather snow)

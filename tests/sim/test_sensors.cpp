@@ -11,6 +11,7 @@
 #include "cpsdrive/sim/sensors.hpp"
 
 using namespace cpsdrive::sim;
+namespace base = cpsdrive::base;
 
 namespace {
 
@@ -125,16 +126,16 @@ TEST_CASE("a car 30 m ahead in the same lane shortens only the beams that hit it
 TEST_CASE("zero noise leaves the ranges unchanged", "[sim][sensors]") {
   std::vector<double> r{5.55, 11.1, 25.5, 140.25, 200.0};
   const std::vector<double> before = r;
-  splitmix64 rng(42);
+  base::splitmix64 rng(42);
   apply_range_noise(r, sensor_noise{}, rng);
   CHECK(r == before);
-  CHECK(rng.state() == 42 + 3 * 5 * splitmix64::golden_gamma);  // three draws per beam, whatever happens
+  CHECK(rng.state() == 42 + 3 * 5 * base::splitmix64::golden_gamma);  // three draws per beam, whatever happens
 }
 
 TEST_CASE("the same seed gives the same noise and another seed different noise", "[sim][sensors]") {
   const sensor_noise noise{0.5, 0.1, 1.0};
   std::vector<double> a(50, 40.0), b(50, 40.0), c(50, 40.0);
-  splitmix64 ra(7), rb(7), rc(8);
+  base::splitmix64 ra(7), rb(7), rc(8);
   apply_range_noise(a, noise, ra);
   apply_range_noise(b, noise, rb);
   apply_range_noise(c, noise, rc);
@@ -144,7 +145,7 @@ TEST_CASE("the same seed gives the same noise and another seed different noise",
 
 TEST_CASE("dropout 1 makes every beam read max range and fog caps the readings", "[sim][sensors]") {
   std::vector<double> r{1.0, 50.0, 150.0, 200.0};
-  splitmix64 rng(1);
+  base::splitmix64 rng(1);
   apply_range_noise(r, sensor_noise{0.0, 1.0, 1.0}, rng);
   CHECK(r == std::vector<double>{200.0, 200.0, 200.0, 200.0});
   // Fog: range_scale 0.5 -> effective max 100 m; a dropped beam then reads 100.
@@ -159,7 +160,7 @@ TEST_CASE("dropout 1 makes every beam read max range and fog caps the readings",
 TEST_CASE("noisy readings have the configured standard deviation and dropout rate", "[sim][sensors]") {
   constexpr std::size_t n = 20000;
   std::vector<double> r(n, 50.0);  // far from 0 and the max, so clamping never acts (100 sigma)
-  splitmix64 rng(2024);
+  base::splitmix64 rng(2024);
   apply_range_noise(r, sensor_noise{0.5, 0.0, 1.0}, rng);
   double sum = 0.0, sum_sq = 0.0;
   for (double v : r) sum += v;

@@ -1,8 +1,8 @@
 // cpsdrive::sim speed profile of the platoon leader ("master car at about 80 mph with a varying
 // speed profile"): a deterministic, smooth function of (params, seed, time) made of a few
 // low-frequency sinusoids with seeded phases plus occasional seeded braking dips. Part of sim/:
-// depends only on rng.hpp; knows nothing of the track, the vehicle dynamics, CAN, firmware or the
-// network. See docs/sim-traffic.md.
+// depends only on base/'s splitmix64; knows nothing of the track, the vehicle dynamics, CAN, firmware
+// or the network. See docs/sim-traffic.md.
 //
 // speed(t) = mean + offset + sum_i A_i sin(2 pi t / P_i + phi_i) + dip(t)
 //   phi_i       = 2 pi u_i, u_0..u_2 = the first three next_unit() of splitmix64(seed)

@@ -15,7 +15,7 @@
 #include <span>
 #include <vector>
 
-#include "cpsdrive/sim/rng.hpp"
+#include "cpsdrive/base/splitmix64.hpp"
 #include "cpsdrive/sim/track.hpp"
 #include "cpsdrive/sim/vehicle.hpp"
 
@@ -74,7 +74,7 @@ struct sensor_noise {
 // so the stream advances by three draws per beam whatever happens). A dropped beam reads the
 // effective max; otherwise reading = clamp(min(range, effective max) + range_sigma_m * z, 0,
 // effective max). With the default (noise-free) sensor_noise the ranges are returned unchanged.
-void apply_range_noise(std::span<double> ranges, const sensor_noise& noise, splitmix64& rng,
+void apply_range_noise(std::span<double> ranges, const sensor_noise& noise, base::splitmix64& rng,
                        double max_range_m = default_max_range_m) noexcept;
 
 // Wheel encoder on the front wheel: a quadrature encoder's counts per revolution.

@@ -24,7 +24,7 @@
 #include "cpsdrive/sim/lateral_control.hpp"
 #include "cpsdrive/sim/leader_profile.hpp"
 #include "cpsdrive/sim/mobil.hpp"
-#include "cpsdrive/sim/rng.hpp"
+#include "cpsdrive/base/splitmix64.hpp"
 #include "cpsdrive/sim/sensors.hpp"
 #include "cpsdrive/sim/track.hpp"
 #include "cpsdrive/sim/vehicle.hpp"
@@ -215,8 +215,8 @@ class world {
   std::vector<vehicle_box> boxes_;
   std::vector<car_slot> slots_;
   std::vector<double> traffic_accel_;    // scratch, sized at reset
-  std::vector<splitmix64> traffic_rng_;  // per traffic car: its lane-change draws
-  splitmix64 sensor_rng_{0};
+  std::vector<base::splitmix64> traffic_rng_;  // per traffic car: its lane-change draws
+  base::splitmix64 sensor_rng_{0};
   std::vector<vehicle_controls> command_queue_;  // ring of the last delay + 1 commands
   std::size_t command_head_ = 0;
 };

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cpsdrive/base/splitmix64.hpp"
 #include "cpsdrive/golden/qnet_float.hpp"
 #include "cpsdrive/hls/ddqn_train.hpp"
 #include "cpsdrive/hls/qnet_forward.hpp"
@@ -43,25 +44,9 @@ qnet_float_params<Scalar> to_float_params(const hls::qnet_tensor<C, T>& net) {
   return p;
 }
 
-// SplitMix64: a small, fully specified generator, so the same seed gives the same weights
-// and states on every platform (std:: distributions are not specified bit for bit).
-class splitmix64 {
- public:
-  explicit splitmix64(std::uint64_t seed) : s_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [0, 1) with 53 random bits.
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  std::uint32_t below(std::uint32_t n) { return static_cast<std::uint32_t>(uniform() * n); }
-
- private:
-  std::uint64_t s_;
-};
+// The weights and states of the tests and benches come from base's SplitMix64: fully specified, so
+// the same seed gives the same weights on every platform (std:: distributions are not).
+using splitmix64 = base::splitmix64;
 
 template <class C, unsigned L>
 void init_layers(hls::qnet_params<C>& net, splitmix64& rng) {
@@ -69,7 +54,7 @@ void init_layers(hls::qnet_params<C>& net, splitmix64& rng) {
     auto& lay = hls::layer<L>(net);
     const double bound = std::sqrt(6.0 / C::dims[L]);
     for (unsigned o = 0; o < C::dims[L + 1]; ++o) {
-      for (unsigned i = 0; i < C::dims[L]; ++i) lay.w[o][i] = rng.uniform(-bound, bound);
+      for (unsigned i = 0; i < C::dims[L]; ++i) lay.w[o][i] = rng.next_uniform(-bound, bound);
       lay.b[o] = 0.0;
     }
     init_layers<C, L + 1>(net, rng);
