@@ -38,7 +38,7 @@ void print_status(const host::scr_server& server, const char* what, double steps
 int run_scr_server(std::span<const std::string_view> args) {
   arg_parser p("cpsdrive scr-server",
                "Serve the cpsdrive world over TORCS' scr_server UDP protocol (SCR championship clients,\n"
-               "gym_torcs' snakeoil). See docs/sim-scr-protocol.md, section \"UDP server\".");
+               "gym_torcs' snakeoil). See docs/scr-protocol.md, section \"UDP server\".");
   p.add_option("port", "N", "UDP port; 0 = any free port (printed on stdout)", "3001");
   p.add_option("bind", "ADDR", "local address to bind", "0.0.0.0");
   p.add_option("track", "NAME", "built-in track", "oval");

@@ -1,4 +1,4 @@
-// The SCR message codec (sim/include/cpsdrive/sim/scr_codec.hpp, docs/sim-scr-protocol.md).
+// The SCR message codec (host/include/cpsdrive/host/scr/scr_codec.hpp, docs/scr-protocol.md).
 #include "cpsdrive/host/scr/scr_codec.hpp"
 
 #include <algorithm>

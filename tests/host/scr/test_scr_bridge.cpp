@@ -1,5 +1,5 @@
 // The world through scr_server's sensors and SCR controls as vehicle controls
-// (sim/include/cpsdrive/sim/scr_bridge.hpp). Expected values come from the geometry of the oval
+// (host/include/cpsdrive/host/scr/scr_bridge.hpp). Expected values come from the geometry of the oval
 // (3 lanes of 3.7 m, the ego in the rightmost one, the leader 40 m ahead) and from scr_server's
 // conventions, not from the code under test.
 #include <cmath>

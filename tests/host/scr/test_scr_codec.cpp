@@ -1,4 +1,4 @@
-// Tests of the SCR message codec (sim/include/cpsdrive/sim/scr_codec.hpp, docs/sim-scr-protocol.md).
+// Tests of the SCR message codec (host/include/cpsdrive/host/scr/scr_codec.hpp, docs/scr-protocol.md).
 // Expected strings were computed independently with Python: '%g' % float32(x).
 #include <cstring>
 #include <limits>

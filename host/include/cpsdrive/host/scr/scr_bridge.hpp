@@ -2,7 +2,7 @@
 // messages turned into vehicle controls. Pure functions, no sockets: the UDP server
 // (`cpsdrive scr-server`, host/scr/) calls them once per tick. This is the one place where the
 // simulator's SI units become TORCS' units (km/h, engine rad/s x 10, degrees) and back.
-// Semantics and their sources: docs/sim-scr-protocol.md, section "UDP server".
+// Semantics and their sources: docs/scr-protocol.md, section "UDP server".
 #pragma once
 
 #include <array>

@@ -3,7 +3,7 @@
 // C++ client) work unchanged. No sockets here: the UDP server (`cpsdrive scr-server`) uses this
 // codec. Part of sim/ but depends on nothing else in the project (only the standard library).
 //
-// Formats, defaults and their sources: docs/sim-scr-protocol.md. Values carry TORCS' units (km/h,
+// Formats, defaults and their sources: docs/scr-protocol.md. Values carry TORCS' units (km/h,
 // degrees, engine rad/s x 10), not the simulator's SI units: convert at the edge, once.
 #pragma once
 

@@ -5,7 +5,7 @@
 // Per tick, in scr_server's drive() order: send the state, wait up to `answer_timeout` (wall clock)
 // for the control reply (none: the last controls are reused and the timeout is counted), apply the
 // controls, step the world 20 ms. The session, the mapping and what differs from TORCS:
-// docs/sim-scr-protocol.md, section "UDP server".
+// docs/scr-protocol.md, section "UDP server".
 //
 // The class advances one unit of work per step() call so that tests can drive it in-process
 // (deterministically, by queueing the client's datagrams before calling step()); run() loops.
