@@ -1,6 +1,6 @@
 # cpsdrive_add_catch_test(<name> LABEL <component> SOURCES <files...> [LIBS <targets...>])
 # Builds one Catch2 test program, registers each TEST_CASE with CTest and tags it with the
-# component label (hls, sim, rl, can, uml, firmware, hil, rtl) so `ctest -L hls` runs one part.
+# component label (base, hls, sim, scr, cli, rl, can, uml, firmware, hil, rtl) so `ctest -L hls` runs one part.
 function(cpsdrive_add_catch_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_LABEL)

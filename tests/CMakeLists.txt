@@ -1,4 +1,5 @@
 # Catch2 suites per component and integration tests; every test carries a component label.
+add_subdirectory(base)
 add_subdirectory(hls)
 add_subdirectory(sim)
 add_subdirectory(host)

@@ -1,5 +1,4 @@
-// Tests of the platoon leader's speed profile (sim/include/cpsdrive/sim/leader_profile.hpp) and of
-// the SplitMix64 stream it draws from (base/include/cpsdrive/base/splitmix64.hpp).
+// Tests of the platoon leader's speed profile (sim/include/cpsdrive/sim/leader_profile.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -8,10 +7,8 @@
 #include <catch2/catch.hpp>
 
 #include "cpsdrive/sim/leader_profile.hpp"
-#include "cpsdrive/base/splitmix64.hpp"
 
 using namespace cpsdrive::sim;
-namespace base = cpsdrive::base;
 
 namespace {
 
@@ -20,32 +17,6 @@ constexpr double ten_minutes_s = 600.0;
 constexpr double sample_step_s = 0.02;  // the TORCS robot tick
 
 }  // namespace
-
-TEST_CASE("SplitMix64 from seed 0 gives the reference outputs", "[rng]") {
-  base::splitmix64 rng(0);
-  CHECK(rng.next() == 0xE220A8397B1DCDAFULL);
-  CHECK(rng.next() == 0x6E789E6AA1B965F4ULL);
-  CHECK(rng.next() == 0x06C45D188009454FULL);
-  CHECK(rng.next() == 0xF88BB8A8724C81ECULL);
-  CHECK(rng.state() == 4 * base::splitmix64::golden_gamma);
-  static_assert(base::splitmix64(0).next() == 0xE220A8397B1DCDAFULL, "usable at compile time");
-}
-
-TEST_CASE("SplitMix64 unit draws are the top 53 bits times 2^-53, at least 0 and below 1", "[rng]") {
-  base::splitmix64 rng(0);
-  const double u = rng.next_unit();
-  CHECK(u == static_cast<double>(0xE220A8397B1DCDAFULL >> 11) * 0x1.0p-53);
-  CHECK(u == Approx(0.8833108082).epsilon(1e-9));
-  base::splitmix64 many(42);
-  for (int i = 0; i < 10000; ++i) {
-    const double x = many.next_uniform(-2.0, 3.0);
-    REQUIRE(x >= -2.0);
-    REQUIRE(x < 3.0);
-  }
-  // Streams of neighbouring ids are unrelated.
-  CHECK(base::splitmix64_stream(7, 0).next() != base::splitmix64_stream(7, 1).next());
-  CHECK(base::splitmix64_stream(7, 0).next() != base::splitmix64_stream(8, 0).next());
-}
 
 TEST_CASE("leader profile is deterministic per seed and differs between seeds", "[leader]") {
   const leader_profile_params p;
