@@ -8,7 +8,7 @@ if(CPSDRIVE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-# PNG frames of the simulator's top-down renderer (sim/render.cmake).
+# PNG frames of the simulator's top-down renderer (sim/CMakeLists.txt, part render).
 find_package(PNG REQUIRED)
 # Boost.Asio (header-only, Debian libboost-dev) and threads: the host side and its test programs.
 find_package(Boost 1.74 REQUIRED)

@@ -15,7 +15,7 @@ cpsdrive_add_catch_test(sim_reward_tests LABEL sim
   SOURCES test_reward.cpp test_metrics.cpp
   LIBS cpsdrive_sim_reward)
 
-# Unit tests of the traffic and reference-driver models (sim/traffic.cmake, docs/sim-traffic.md).
+# Unit tests of the traffic and reference-driver models (docs/sim-traffic.md).
 cpsdrive_add_catch_test(sim_traffic_tests LABEL sim
   SOURCES test_idm.cpp test_mobil.cpp test_lateral_control.cpp test_leader_profile.cpp
   LIBS cpsdrive_sim_traffic)

@@ -1,6 +1,6 @@
 // cpsdrive/golden/ddqn_float.hpp - the float golden model of the Double-DQN training step.
 //
-// Role: the same algorithm as hls/ddqn_train.hpp, step for step, in floating point, so the
+// Role: the same algorithm as hls/include/cpsdrive/hls/ddqn_train.hpp, step for step, in floating point, so the
 // kernel's fixed-point training can be compared with it and its gradients checked by finite
 // differences. Host-side only; never synthesized.
 #pragma once
