@@ -1,4 +1,6 @@
-// cpsdrive::fw receive path of the message set (firmware/include/cpsdrive/fw/can_rx.h).
+// cpsdrive::fw checked receive of the message set (firmware/include/cpsdrive/fw/can_rx.h): the checks
+// before decoding. Integer-only, like the raw codec (the generic, physical message_rx_check is in
+// can_phys.cpp).
 #include "cpsdrive/fw/can_rx.h"
 
 namespace cpsdrive::fw {
@@ -15,6 +17,8 @@ const char* rx_verdict_name(rx_verdict verdict) {
       return "e2e_rejected";
     case rx_verdict::bad_value:
       return "bad_value";
+    case rx_verdict::wrong_id:
+      return "wrong_id";
   }
   return "?";
 }
@@ -26,31 +30,28 @@ void message_rx_init(message_rx* rx, uint8_t max_delta) {
   }
 }
 
-rx_result message_rx_check(message_rx* rx, const can_frame& frame, double* values, size_t value_count) {
+rx_result message_rx_check_frame(message_rx* rx, const can_frame& frame, size_t message_index) {
   rx_result r{rx_verdict::unknown_id, nullptr, e2e_status::ok, codec_status::ok};
   const message_desc* m = find_message(frame.id);
-  if (m == nullptr || rx == nullptr) return r;
+  if (m == nullptr || rx == nullptr || message_index >= message_count) return r;
   r.message = m;
+  if (m != &message_table[message_index]) {
+    // Another message of the set: its receiver must not see it, or its counter would move.
+    r.verdict = rx_verdict::wrong_id;
+    r.codec = codec_status::wrong_id;
+    return r;
+  }
   if (frame.dlc != m->dlc) {
     r.verdict = rx_verdict::wrong_dlc;
     r.codec = codec_status::wrong_dlc;
     return r;
   }
   if (m->e2e) {
-    e2e_receiver* receiver = &rx->receivers[m - message_table];
-    r.e2e = e2e_receiver_check(receiver, frame);
+    r.e2e = e2e_receiver_check(&rx->receivers[message_index], frame);
     if (!e2e_status_usable(r.e2e)) {
       r.verdict = rx_verdict::e2e_rejected;
       return r;
     }
-  }
-  double scratch[max_signals_per_message];
-  double* out = values != nullptr ? values : scratch;
-  const size_t count = values != nullptr ? value_count : max_signals_per_message;
-  r.codec = decode_message(frame, out, count < m->signal_count ? count : m->signal_count);
-  if (r.codec != codec_status::ok) {
-    r.verdict = rx_verdict::bad_value;
-    return r;
   }
   r.verdict = rx_verdict::accepted;
   return r;
