@@ -20,19 +20,7 @@ target_link_libraries(cpsdrive PRIVATE cpsdrive_host_cli_args cpsdrive_host_scr 
   cpsdrive_sim_driver cpsdrive_fw_messages cpsdrive_fw_e2e)
 cpsdrive_warnings(cpsdrive)
 
-# CAN: frames, candump -L logs, the bus interface and its back ends (in-process; SocketCAN).
-add_library(cpsdrive_host_can STATIC can/can_frame.cpp can/candump_log.cpp can/bus.cpp can/inproc_bus.cpp
-  can/fw_frame.cpp
-  can/socketcan_bus.cpp can/log_replay.cpp)
-target_include_directories(cpsdrive_host_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cpsdrive_host_can PUBLIC Boost::headers Threads::Threads cpsdrive_fw_messages)
-cpsdrive_warnings(cpsdrive_host_can)
-
-# CAN bench (`cpsdrive can-bench`, docs/can-bench.md): raw vs project round trips, lossless throughput
-# and the control step's bus load, measured on a SocketCAN interface (vcan inside User-Mode Linux).
-add_library(cpsdrive_host_can_bench STATIC can/bench/ping_pong.cpp can/bench/throughput.cpp can/bench/bus_load.cpp)
-target_include_directories(cpsdrive_host_can_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cpsdrive_host_can_bench PUBLIC cpsdrive_host_can cpsdrive_fw_messages cpsdrive_fw_e2e
-  Boost::headers Threads::Threads)
-cpsdrive_warnings(cpsdrive_host_can_bench)
+# CAN: frames, candump -L logs, the bus interface and its back ends, the bench (src/can/CMakeLists.txt;
+# headers in include/cpsdrive/host/can, included as "cpsdrive/host/can/...").
+add_subdirectory(src/can)
 target_link_libraries(cpsdrive PRIVATE cpsdrive_host_can_bench)

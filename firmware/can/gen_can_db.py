@@ -122,7 +122,7 @@ class Signal:
 
     @property
     def field(self):
-        return self.name + ("" if self.integral else UNIT_SUFFIX.get(self.unit, ""))
+        return self.name + ("" if self.enum is not None else UNIT_SUFFIX.get(self.unit, ""))
 
     @property
     def phys_type(self):

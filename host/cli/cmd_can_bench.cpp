@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "can/bench/bus_load.hpp"
-#include "can/bench/ping_pong.hpp"
-#include "can/bench/throughput.hpp"
+#include "cpsdrive/host/can/bench/bus_load.hpp"
+#include "cpsdrive/host/can/bench/ping_pong.hpp"
+#include "cpsdrive/host/can/bench/throughput.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
 #include "cli/progress.hpp"

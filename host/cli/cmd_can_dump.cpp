@@ -10,9 +10,9 @@
 #include <memory>
 #include <string>
 
-#include "can/candump_log.hpp"
-#include "can/log_replay.hpp"
-#include "can/socketcan_bus.hpp"
+#include "cpsdrive/host/can/candump_log.hpp"
+#include "cpsdrive/host/can/log_replay.hpp"
+#include "cpsdrive/host/can/socketcan_bus.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
 

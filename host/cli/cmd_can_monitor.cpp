@@ -8,12 +8,11 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
-#include <variant>
 #include <vector>
 
-#include "can/candump_log.hpp"
-#include "can/fw_frame.hpp"
-#include "can/socketcan_bus.hpp"
+#include "cpsdrive/host/can/candump_log.hpp"
+#include "cpsdrive/host/can/fw_frame.hpp"
+#include "cpsdrive/host/can/socketcan_bus.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
 #include "cpsdrive/fw/can_messages.h"
@@ -28,13 +27,8 @@ std::string hex_id(std::uint32_t id) {
   return buf;
 }
 
-// "SENSOR_EGO accepted e2e=ok gear=4 speed=30.5 ..." for one frame.
-std::string describe_frame(fw::message_rx& rx, const host::can::frame& f) {
-  const auto converted = host::can::to_fw_frame(f);
-  if (const auto* why = std::get_if<std::string>(&converted)) {
-    return host::can::format_frame(f) + " - ignored (" + *why + ")";
-  }
-  const fw::can_frame& frame = std::get<fw::can_frame>(converted);
+// "SENSOR_EGO accepted e2e=ok gear=4 speed=30.5 ..." for one frame, through the checked receive.
+std::string describe_frame(fw::message_rx& rx, const fw::can_frame& frame) {
   double values[fw::max_signals_per_message] = {};
   const fw::rx_result r = fw::message_rx_check(&rx, frame, values, fw::max_signals_per_message);
   std::string line = hex_id(frame.id) + " " + (r.message != nullptr ? r.message->name : "-") + " " +
@@ -86,10 +80,15 @@ int run_can_monitor(std::span<const std::string_view> args) {
   signals.async_wait([&](const boost::system::error_code&, int) { io.stop(); });
   std::uint64_t seen = 0;
   boost::system::error_code failure;
-  host::can::receive_each(
+  // The bus hands out the message set's frames directly; anything else is shown as ignored.
+  host::can::receive_each_message(
       bus,
-      [&](const host::can::frame& f) {
-        std::cout << describe_frame(rx, f) << std::endl;
+      [&](const fw::can_frame& frame, std::chrono::nanoseconds) {
+        std::cout << describe_frame(rx, frame) << std::endl;
+        return count == 0 || ++seen < count;
+      },
+      [&](const host::can::frame& f, const std::string& why) {
+        std::cout << host::can::format_frame(f) << " - ignored (" << why << ")" << std::endl;
         return count == 0 || ++seen < count;
       },
       [&](const boost::system::error_code& ec) {
