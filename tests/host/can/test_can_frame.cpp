@@ -1,4 +1,4 @@
-// Tests of host CAN frames (host/can/can_frame.hpp) and filters (bus.hpp).
+// Tests of host CAN frames (cpsdrive/host/can/can_frame.hpp) and filters (bus.hpp).
 #include <catch2/catch.hpp>
 
 #include "cpsdrive/host/can/bus.hpp"

@@ -1,4 +1,4 @@
-// Tests of candump -L logs (host/can/candump_log.hpp).
+// Tests of candump -L logs (cpsdrive/host/can/candump_log.hpp).
 #include <catch2/catch.hpp>
 
 #include <sstream>

@@ -1,7 +1,9 @@
-// Tests of the in-process bus (host/can/inproc_bus.hpp): bus time, arbitration, filters, overflow.
+// Tests of the in-process bus (cpsdrive/host/can/inproc_bus.hpp): bus time, arbitration, filters,
+// overflow, and the receive loop that hands out the message set's frames.
 #include <catch2/catch.hpp>
 
 #include <boost/asio/io_context.hpp>
+#include <string>
 #include <vector>
 
 #include "cpsdrive/host/can/inproc_bus.hpp"
@@ -180,4 +182,43 @@ TEST_CASE("receive_each hands frames on until told to stop, then reports done", 
   io.run();
   CHECK(done);
   CHECK(done_ec == boost::asio::error::operation_aborted);
+}
+
+TEST_CASE("receive_each_message hands out the message set's frames and names the others", "[can][inproc]") {
+  boost::asio::io_context io;
+  inproc_medium wire(io);
+  auto host = wire.attach("host");
+  auto ecu = wire.attach("ecu");
+  std::vector<cpsdrive::fw::can_frame> messages;
+  std::vector<std::chrono::nanoseconds> stamps;
+  std::vector<std::string> others;
+  receive_each_message(
+      *ecu,
+      [&](const cpsdrive::fw::can_frame& f, std::chrono::nanoseconds t) {
+        messages.push_back(f);
+        stamps.push_back(t);
+        return messages.size() + others.size() < 3;
+      },
+      [&](const frame&, const std::string& why) {
+        others.push_back(why);
+        return messages.size() + others.size() < 3;
+      });
+  host->async_send(make_frame(0x1ABCDE, {9}, true), {});  // extended id: not a message frame
+  host->async_send(make_frame(0x110, {0xAA, 0x01, 0x7F}), {});
+  frame fd{};
+  fd.id = 0x111;
+  fd.fd = true;
+  fd.len = 12;
+  host->async_send(fd, {});
+  io.run();
+  REQUIRE(messages.size() == 1);
+  CHECK(messages[0].id == 0x110);
+  CHECK(messages[0].dlc == 3);
+  CHECK(messages[0].data[0] == 0xAA);
+  CHECK(messages[0].data[2] == 0x7F);
+  CHECK(stamps[0] > 0ns);  // the bus time its last bit left the wire
+  REQUIRE(others.size() == 2);
+  // (In arbitration order: the extended id's base 0x006 wins over 0x111.)
+  CHECK(others[0] == "an extended-id frame");
+  CHECK(others[1] == "a CAN FD frame");
 }

@@ -1,4 +1,4 @@
-// Tests of candump-log replay and recording on the in-process bus (host/can/log_replay.hpp).
+// Tests of candump-log replay and recording on the in-process bus (cpsdrive/host/can/log_replay.hpp).
 #include <catch2/catch.hpp>
 
 #include <boost/asio/io_context.hpp>

@@ -1,5 +1,5 @@
-// Tests of the SocketCAN back end (host/can/socketcan_bus.hpp) on real vcan interfaces. They need a
-// kernel with CAN: CTest runs this program inside User-Mode Linux (label uml, tests/can_bus/
+// Tests of the SocketCAN back end (cpsdrive/host/can/socketcan_bus.hpp) on real vcan interfaces. They
+// need a kernel with CAN: CTest runs this program inside User-Mode Linux (label uml, tests/host/can/
 // socketcan_in_uml.sh sets up vcan0 (classic), vcan1 (CAN FD, MTU 72) and vcan2 (taken down)).
 #include <catch2/catch.hpp>
 
@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -227,13 +228,13 @@ TEST_CASE("socketcan: ENOBUFS is retried with backoff, then gives up with queue_
   asio::io_context io;
   int refusals = 3;
   socketcan_syscalls calls;
-  calls.write = [&](int fd, const void* buf, unsigned long len) -> long {
+  calls.send = [&](int fd, const void* buf, unsigned long len) -> long {
     if (refusals > 0) {
       --refusals;
       errno = ENOBUFS;
       return -1;
     }
-    return ::write(fd, buf, len);
+    return socketcan_syscalls::standard().send(fd, buf, len);
   };
   socketcan_bus tx(io, on("vcan0"), calls);
   socketcan_bus rx(io, on("vcan0"));
@@ -249,7 +250,7 @@ TEST_CASE("socketcan: ENOBUFS is retried with backoff, then gives up with queue_
   CHECK(took >= 100us + 200us + 400us);  // the backoff doubled each time
   // A controller that stays full: max_send_retries, then queue_full and the next frame still goes.
   socketcan_syscalls always_full;
-  always_full.write = [](int, const void*, unsigned long) -> long {
+  always_full.send = [](int, const void*, unsigned long) -> long {
     errno = ENOBUFS;
     return -1;
   };
@@ -314,4 +315,73 @@ TEST_CASE("socketcan: lockstep send_now and receive_for, with their deadline", "
   CHECK(a.send_now(bad) == make_error_code(bus_errc::malformed_frame));
   CHECK(a.stats().sent == 1);
   CHECK(b.stats().received == 1);
+}
+
+TEST_CASE("socketcan: a full send buffer (EAGAIN) makes async_send wait on the event loop", "[uml][socketcan]") {
+  // vcan never fills a socket's send buffer, so the send call reports it, as the kernel does for a
+  // non-blocking send on a full buffer. The event loop must keep running meanwhile (a timer fires) and
+  // the frame must go out once the socket is writable, without counting ENOBUFS retries.
+  asio::io_context io;
+  int full = 2;
+  int calls_made = 0;
+  socketcan_syscalls calls;
+  calls.send = [&](int fd, const void* buf, unsigned long len) -> long {
+    ++calls_made;
+    if (full > 0) {
+      --full;
+      errno = EAGAIN;
+      return -1;
+    }
+    return socketcan_syscalls::standard().send(fd, buf, len);
+  };
+  socketcan_bus tx(io, on("vcan0"), calls);
+  socketcan_bus rx(io, on("vcan0"));
+  std::vector<frame> got;
+  receive_frames(rx, got);
+  bool timer_ran = false;
+  asio::steady_timer timer(io);
+  timer.expires_after(0ms);
+  timer.async_wait([&](const boost::system::error_code&) { timer_ran = true; });
+  boost::system::error_code ec = make_error_code(bus_errc::closed);
+  tx.async_send(make_frame(0x44, {7}), [&](const boost::system::error_code& e) { ec = e; });
+  run_until(io, [&] { return !got.empty() && timer_ran; });
+  CHECK_FALSE(ec);
+  CHECK(calls_made == 3);
+  CHECK(tx.stats().tx_retries == 0);
+  CHECK(tx.stats().sent == 1);
+  CHECK(got.front() == make_frame(0x44, {7}));
+}
+
+TEST_CASE("socketcan: the message set's frames go straight to and from the kernel", "[uml][socketcan]") {
+  asio::io_context io;
+  socketcan_bus a(io, on("vcan0"));
+  socketcan_bus b(io, on("vcan0"));
+  boost::system::error_code ec;
+  // An extended-id frame first: not a frame of the message set, skipped and counted.
+  CHECK_FALSE(a.send_now(make_frame(0x1ABCDE, {1}, true)));
+  cpsdrive::fw::can_frame out{};
+  out.id = 0x110;
+  out.dlc = 3;
+  out.data[0] = 0xAA;
+  out.data[1] = 0x01;
+  out.data[2] = 0x7F;
+  CHECK_FALSE(a.send_now(out));
+  const std::optional<cpsdrive::fw::can_frame> in = b.receive_message_for(500ms, ec);
+  REQUIRE(in.has_value());
+  CHECK_FALSE(ec);
+  CHECK(in->id == 0x110);
+  CHECK(in->dlc == 3);
+  CHECK(in->data[0] == 0xAA);
+  CHECK(in->data[1] == 0x01);
+  CHECK(in->data[2] == 0x7F);
+  CHECK(b.stats().not_messages == 1);
+  CHECK(b.stats().received == 1);
+  CHECK_FALSE(b.receive_message_for(20ms, ec).has_value());
+  CHECK(ec == boost::asio::error::timed_out);
+  cpsdrive::fw::can_frame bad = out;
+  bad.dlc = 9;
+  CHECK(a.send_now(bad) == make_error_code(bus_errc::malformed_frame));
+  bad = out;
+  bad.id = 0x800;
+  CHECK(a.send_now(bad) == make_error_code(bus_errc::malformed_frame));
 }
