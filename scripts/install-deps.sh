@@ -16,7 +16,7 @@ packages=(
   iproute2                            # ip link: creates and raises vcan interfaces in the guest
   can-utils                           # candump/cansend for the vcan smoke and HIL tests
   python3-can                         # python-can: independent SocketCAN peer (Debian /usr/bin/python3)
-  python3-canmatrix                   # DBC reader, independent check of the project's DBC codec
+  python3-canmatrix                   # DBC reader: generates the firmware CAN codec at build time, checks it
 )
 
 missing=()
