@@ -55,7 +55,8 @@ codec_status encode_message(uint32_t id, const double* values, size_t value_coun
   int64_t raws[max_signals_per_message] = {};
   for (size_t i = 0; i < msg->signal_count; ++i) {
     if (msg->e2e && i == 0) continue;  // the CRC is computed, not given
-    const codec_status st = signal_phys_to_raw(signal_table[msg->first_signal + i], values[i], true, &raws[i]);
+    const codec_status st =
+        signal_phys_to_raw(signal_table[msg->first_signal + i], values[i], true, &raws[i]);
     if (st != codec_status::ok) return st;
   }
   can_frame out{};
@@ -90,7 +91,8 @@ codec_status decode_message(const can_frame& frame, double* values, size_t value
 
 rx_result message_rx_check(message_rx* rx, const can_frame& frame, double* values, size_t value_count) {
   const message_desc* m = find_message(frame.id);
-  if (m == nullptr || rx == nullptr) return rx_result{rx_verdict::unknown_id, nullptr, e2e_status::ok, codec_status::ok};
+  if (m == nullptr || rx == nullptr)
+    return rx_result{rx_verdict::unknown_id, nullptr, e2e_status::ok, codec_status::ok};
   rx_result r = message_rx_check_frame(rx, frame, static_cast<size_t>(m - message_table));
   if (r.verdict != rx_verdict::accepted) return r;
   double scratch[max_signals_per_message];

@@ -15,12 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "cpsdrive/host/can/bench/bus_load.hpp"
-#include "cpsdrive/host/can/bench/ping_pong.hpp"
-#include "cpsdrive/host/can/bench/throughput.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
 #include "cli/progress.hpp"
+#include "cpsdrive/host/can/bench/bus_load.hpp"
+#include "cpsdrive/host/can/bench/ping_pong.hpp"
+#include "cpsdrive/host/can/bench/throughput.hpp"
 
 namespace cpsdrive::cli {
 namespace {

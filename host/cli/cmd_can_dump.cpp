@@ -10,11 +10,11 @@
 #include <memory>
 #include <string>
 
+#include "cli/args.hpp"
+#include "cli/command.hpp"
 #include "cpsdrive/host/can/candump_log.hpp"
 #include "cpsdrive/host/can/log_replay.hpp"
 #include "cpsdrive/host/can/socketcan_bus.hpp"
-#include "cli/args.hpp"
-#include "cli/command.hpp"
 
 namespace cpsdrive::cli {
 namespace {

@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "cpsdrive/host/can/candump_log.hpp"
-#include "cpsdrive/host/can/fw_frame.hpp"
-#include "cpsdrive/host/can/socketcan_bus.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
 #include "cpsdrive/fw/can_messages.h"
 #include "cpsdrive/fw/can_rx.h"
+#include "cpsdrive/host/can/candump_log.hpp"
+#include "cpsdrive/host/can/fw_frame.hpp"
+#include "cpsdrive/host/can/socketcan_bus.hpp"
 
 namespace cpsdrive::cli {
 namespace {

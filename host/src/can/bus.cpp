@@ -79,7 +79,8 @@ void receive_each_message(bus& b, message_handler on_message, other_frame_handle
       b,
       [on_message = std::move(on_message), on_other = std::move(on_other)](const frame& f) {
         auto converted = to_fw_frame(f);
-        if (const auto* message = std::get_if<fw::can_frame>(&converted)) return on_message(*message, f.timestamp);
+        if (const auto* message = std::get_if<fw::can_frame>(&converted))
+          return on_message(*message, f.timestamp);
         return on_other ? on_other(f, std::get<std::string>(converted)) : true;
       },
       std::move(done));

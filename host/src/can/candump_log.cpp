@@ -1,5 +1,5 @@
-// cpsdrive::host::can candump -L logs (host/include/cpsdrive/host/can/candump_log.hpp). The syntax follows can-utils'
-// lib.c (sprint_canframe / parse_canframe) as documented in candump(1) and cansend(1).
+// cpsdrive::host::can candump -L logs (host/include/cpsdrive/host/can/candump_log.hpp). The syntax follows
+// can-utils' lib.c (sprint_canframe / parse_canframe) as documented in candump(1) and cansend(1).
 #include "cpsdrive/host/can/candump_log.hpp"
 
 #include <charconv>

@@ -420,7 +420,7 @@ std::optional<frame> socketcan_bus::receive_for(std::chrono::microseconds timeou
 }
 
 std::optional<fw::can_frame> socketcan_bus::receive_message_for(std::chrono::microseconds timeout,
-                                                               boost::system::error_code& ec) {
+                                                                boost::system::error_code& ec) {
   ec = {};
   const bool poll_only = timeout.count() <= 0;
   if (!poll_only && !set_receive_timeout(timeout, ec)) return std::nullopt;

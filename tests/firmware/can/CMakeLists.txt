@@ -104,3 +104,13 @@ cpsdrive_add_program_test(contract_compiles_unmutated LABEL firmware
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/test_contract_sizes.cpp
           "-DINCLUDES=${contract_includes}|${PROJECT_BINARY_DIR}/firmware/generated/include"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/mutate_and_generate.cmake)
+
+# The raw path's no-floating-point guarantee is enforced, not assumed: with the flags cpsdrive_fw_can is
+# compiled with, the physical path's source (which computes in double) must fail to compile.
+if(CPSDRIVE_HAVE_GENERAL_REGS_ONLY)
+  cpsdrive_add_expected_failure(raw_path_flags_reject_floating_point LABEL firmware
+    REGEX "SSE disabled"
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -O2 -S -o ${CMAKE_CURRENT_BINARY_DIR}/can_phys_no_fp.s
+            -mgeneral-regs-only -ffreestanding -nostdinc++ -I${PROJECT_BINARY_DIR}/firmware/generated/include
+            -I${PROJECT_SOURCE_DIR}/firmware/include ${PROJECT_SOURCE_DIR}/firmware/src/can_phys.cpp)
+endif()

@@ -24,7 +24,7 @@ struct dbc_signal {
   double max = 0.0;
   std::string unit;
   std::vector<std::string> receivers;
-  std::map<std::int64_t, std::string> values;  // VAL_
+  std::map<std::int64_t, std::string> values;     // VAL_
   std::map<std::string, std::string> attributes;  // BA_ ... SG_ <id> <signal> value
   std::string comment;
 };

@@ -46,7 +46,13 @@ int main(int argc, char** argv) {
   }
   can_frame f{};
 
-  actuation a{3, actuation_action::right_accelerate, -0.25f, 0.8f, 0.0f, gear_request_auto, actuation_source::safety_override};
+  actuation a{3,
+              actuation_action::right_accelerate,
+              -0.25f,
+              0.8f,
+              0.0f,
+              gear_request_auto,
+              actuation_source::safety_override};
   emit(encode_actuation(a, &f), f,
        {{"alive_counter", "3"},
         {"action", "8"},
@@ -55,8 +61,13 @@ int main(int argc, char** argv) {
         {"brake", num(a.brake)},
         {"gear_request", "7"},
         {"source", "1"}});
-  actuation a2{14, actuation_action::left_brake, 1.0f, 0.0f, 1.0f, actuation_gear_request::neutral,
-                 actuation_source::fail_safe};
+  actuation a2{14,
+               actuation_action::left_brake,
+               1.0f,
+               0.0f,
+               1.0f,
+               actuation_gear_request::neutral,
+               actuation_source::fail_safe};
   emit(encode_actuation(a2, &f), f,
        {{"alive_counter", "14"},
         {"action", "0"},

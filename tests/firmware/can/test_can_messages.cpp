@@ -1,6 +1,6 @@
-// The generated message codec (physical path): table invariants, every signal at its boundaries through the generic layer,
-// round trips of every message struct, NaN / out-of-range / wrong id / wrong DLC rejection, and
-// hand-packed frames (so the bit layout itself is pinned, not only encode-decode symmetry).
+// The generated message codec (physical path): table invariants, every signal at its boundaries through the
+// generic layer, round trips of every message struct, NaN / out-of-range / wrong id / wrong DLC rejection,
+// and hand-packed frames (so the bit layout itself is pinned, not only encode-decode symmetry).
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -144,8 +144,8 @@ TEST_CASE("receive of an unprotected message checks id length and ranges only", 
   message_rx rx{};
   message_rx_init(&rx, 1);
   can_frame f{};
-  REQUIRE(encode_ecu_status(ecu_status{ecu_state::running, to_status_signal(e2e_status::ok), 3, 412, 0}, &f) ==
-          codec_status::ok);
+  REQUIRE(encode_ecu_status(ecu_status{ecu_state::running, to_status_signal(e2e_status::ok), 3, 412, 0},
+                            &f) == codec_status::ok);
   ecu_status st{};
   for (int i = 0; i < 3; ++i) {  // the same frame again is fine: no alive counter
     const rx_result r = receive(&rx, f, &st);

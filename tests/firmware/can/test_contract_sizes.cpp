@@ -51,7 +51,8 @@ constexpr std::size_t can_beams() {
   std::size_t n = 0;
   for (const fw::message_desc& m : fw::message_table) {
     if (!starts_with(m.name, "SENSOR_BEAMS_")) continue;
-    for (std::size_t i = 0; i < m.signal_count; ++i) n += beam_number(fw::signal_table[m.first_signal + i].name) >= 0;
+    for (std::size_t i = 0; i < m.signal_count; ++i)
+      n += beam_number(fw::signal_table[m.first_signal + i].name) >= 0;
   }
   return n;
 }
@@ -64,19 +65,23 @@ constexpr bool can_beams_lead_the_observation() {
   return true;
 }
 constexpr const fw::signal_desc& action_signal = fw::signal_table[fw::sig_actuation_action];
-constexpr std::size_t can_actions = static_cast<std::size_t>(action_signal.raw_max - action_signal.raw_min + 1);
+constexpr std::size_t can_actions =
+    static_cast<std::size_t>(action_signal.raw_max - action_signal.raw_min + 1);
 constexpr std::size_t can_observation = fw::observation_signal_count;
 
-static_assert(sim_observation == hls_inputs, "observation size: sim's observation != the accelerator's inputs");
+static_assert(sim_observation == hls_inputs,
+              "observation size: sim's observation != the accelerator's inputs");
 static_assert(sim_observation == can_observation,
               "observation size: sim's observation != the DBC's ObservationIndex signals");
 static_assert(sim_beams == can_beams(), "beam count: sim's beams != the DBC's beam_<n> signals");
-static_assert(can_beams_lead_the_observation(), "beam count: the DBC's beams are not observation elements 0..n-1");
+static_assert(can_beams_lead_the_observation(),
+              "beam count: the DBC's beams are not observation elements 0..n-1");
 static_assert(sim_actions == hls_actions, "action count: sim's actions != the accelerator's outputs");
 static_assert(sim_actions == can_actions, "action count: sim's actions != the range of ACTUATION.action");
 static_assert(fw::actuation_action_count == can_actions,
               "action count: the value table of ACTUATION.action does not name every action");
-static_assert(action_signal.raw_min == 0, "action count: ACTUATION.action must start at 0 (the network's index)");
+static_assert(action_signal.raw_min == 0,
+              "action count: ACTUATION.action must start at 0 (the network's index)");
 
 }  // namespace
 

@@ -317,7 +317,8 @@ TEST_CASE("socketcan: lockstep send_now and receive_for, with their deadline", "
   CHECK(b.stats().received == 1);
 }
 
-TEST_CASE("socketcan: a full send buffer (EAGAIN) makes async_send wait on the event loop", "[uml][socketcan]") {
+TEST_CASE("socketcan: a full send buffer (EAGAIN) makes async_send wait on the event loop",
+          "[uml][socketcan]") {
   // vcan never fills a socket's send buffer, so the send call reports it, as the kernel does for a
   // non-blocking send on a full buffer. The event loop must keep running meanwhile (a timer fires) and
   // the frame must go out once the socket is writable, without counting ENOBUFS retries.

@@ -35,7 +35,8 @@ TEST_CASE("socketcan on this machine: a missing interface is named with the reas
   CHECK((no_can || no_iface));
 }
 
-TEST_CASE("socketcan: the default send returns EAGAIN on a full buffer instead of blocking", "[can][socketcan]") {
+TEST_CASE("socketcan: the default send returns EAGAIN on a full buffer instead of blocking",
+          "[can][socketcan]") {
   // The bus's CAN socket is blocking (receive_for blocks in recvmsg), so its sends must say MSG_DONTWAIT
   // themselves, or async_send would block the event loop and its EAGAIN path would never run. Shown on
   // a blocking AF_UNIX datagram socket whose peer's queue is full (no CAN needed): a plain ::write
@@ -44,7 +45,8 @@ TEST_CASE("socketcan: the default send returns EAGAIN on a full buffer instead o
   REQUIRE(::socketpair(AF_UNIX, SOCK_DGRAM, 0, sv) == 0);
   const char payload[16] = {};
   int queued = 0;
-  while (::send(sv[0], payload, sizeof payload, MSG_DONTWAIT) == static_cast<ssize_t>(sizeof payload)) ++queued;
+  while (::send(sv[0], payload, sizeof payload, MSG_DONTWAIT) == static_cast<ssize_t>(sizeof payload))
+    ++queued;
   REQUIRE(errno == EAGAIN);
   REQUIRE(queued > 0);
   const socketcan_syscalls calls = socketcan_syscalls::standard();

@@ -29,9 +29,9 @@ struct signal_desc {
   double min;
   double max;
   const char* unit;
-  int32_t none_raw;            // raw value meaning "not available" (a DBC VAL_ beyond max); -1 if none
-  int64_t raw_min = 0;         // round((min - offset) / factor), exact (computed by the generator)
-  int64_t raw_max = 0;         // round((max - offset) / factor)
+  int32_t none_raw;               // raw value meaning "not available" (a DBC VAL_ beyond max); -1 if none
+  int64_t raw_min = 0;            // round((min - offset) / factor), exact (computed by the generator)
+  int64_t raw_max = 0;            // round((max - offset) / factor)
   int8_t observation_index = -1;  // position in the accelerator's observation (DBC ObservationIndex)
 };
 

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "cpsdrive/host/can/fw_frame.hpp"
-#include "cpsdrive/host/can/inproc_bus.hpp"
 #include "cpsdrive/fw/can_bits.h"
 #include "cpsdrive/fw/can_messages.h"
+#include "cpsdrive/host/can/fw_frame.hpp"
+#include "cpsdrive/host/can/inproc_bus.hpp"
 
 namespace cpsdrive::host::can::bench {
 
@@ -53,8 +53,13 @@ std::vector<named_frame> control_step_frames() {
   require(fw::encode_sensor_encoder_imu(imu, &f), "SENSOR_ENCODER_IMU");
   out.push_back({"SENSOR_ENCODER_IMU", f, true});
 
-  const fw::actuation act{
-      counter, fw::actuation_action::straight_hold, -0.071f, 0.352f, 0.0f, fw::gear_request_auto, fw::actuation_source::policy};
+  const fw::actuation act{counter,
+                          fw::actuation_action::straight_hold,
+                          -0.071f,
+                          0.352f,
+                          0.0f,
+                          fw::gear_request_auto,
+                          fw::actuation_source::policy};
   require(fw::encode_actuation(act, &f), "ACTUATION");
   out.push_back({"ACTUATION", f, false});
   return out;

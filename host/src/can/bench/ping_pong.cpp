@@ -21,10 +21,10 @@
 #include <system_error>
 #include <thread>
 
-#include "cpsdrive/host/can/socketcan_bus.hpp"
 #include "cpsdrive/fw/can_messages.h"
 #include "cpsdrive/fw/can_rx.h"
 #include "cpsdrive/fw/e2e.h"
+#include "cpsdrive/host/can/socketcan_bus.hpp"
 
 namespace cpsdrive::host::can::bench {
 
@@ -122,7 +122,8 @@ bool accepted(fw::e2e_status s) {
 
 // "E2E status WRONG_CRC" / "codec RAW_OUT_OF_RANGE": why the checked receive refused a frame.
 std::string refusal(const fw::rx_result& r) {
-  if (r.verdict == fw::rx_verdict::e2e_rejected) return std::string("E2E status ") + fw::e2e_status_name(r.e2e);
+  if (r.verdict == fw::rx_verdict::e2e_rejected)
+    return std::string("E2E status ") + fw::e2e_status_name(r.e2e);
   if (r.verdict == fw::rx_verdict::bad_value) return std::string("codec ") + fw::codec_status_name(r.codec);
   return fw::rx_verdict_name(r.verdict);
 }
@@ -247,8 +248,8 @@ ping_pong_result run_project_ping_pong(const ping_pong_options& o) {
         const fw::rx_result checked = fw::receive(&rx, *request, &ego);
         if (checked.verdict != fw::rx_verdict::accepted || !accepted(checked.e2e)) {
           (checked.verdict == fw::rx_verdict::bad_value ? ecu_decode_errors : ecu_e2e_errors)++;
-          err.set("ECU: SENSOR_EGO " + refusal(checked) + " (" + fw::e2e_status_name(checked.e2e) + ") at frame " +
-                  std::to_string(handled));
+          err.set("ECU: SENSOR_EGO " + refusal(checked) + " (" + fw::e2e_status_name(checked.e2e) +
+                  ") at frame " + std::to_string(handled));
         }
         const std::uint8_t counter = fw::e2e_counter_of(*request);
         fw::actuation act = answer_to(ego);

@@ -7,8 +7,8 @@
 #include <string>
 #include <variant>
 
-#include "cpsdrive/host/can/can_frame.hpp"
 #include "cpsdrive/fw/can_frame.h"
+#include "cpsdrive/host/can/can_frame.hpp"
 
 namespace cpsdrive::host::can {
 
