@@ -1,4 +1,4 @@
-// Writes frames encoded by the cpsdrive codec, one per line, for tests/can/check_with_canmatrix.py:
+// Writes frames encoded by the cpsdrive codec, one per line, for tests/firmware/can/check_with_canmatrix.py:
 //   ID#HEXDATA name=value name=value ...
 // (candump-style id and data; the values are the physical values the frame was encoded from, or the
 // raw value for crc, or NONE for a sentinel). `--perturb` shifts one printed value by two resolution

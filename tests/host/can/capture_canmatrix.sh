@@ -2,7 +2,7 @@
 # Runs inside User-Mode Linux with vcan0 up: frames the project encodes (can_encode_examples: every
 # message of the set with known physical values) are sent by the project (`cpsdrive can-replay`,
 # SocketCAN through Boost.Asio), captured by can-utils' candump -L, and the captured bytes are decoded
-# with Debian's canmatrix from the project's DBC (tests/can/check_with_canmatrix.py): every physical
+# with Debian's canmatrix from the project's DBC (tests/firmware/can/check_with_canmatrix.py): every physical
 # value must come back within half a resolution step.
 # Usage: capture_canmatrix.sh path/to/cpsdrive path/to/can_encode_examples path/to/cpsdrive.dbc path/to/check_with_canmatrix.py
 set -eu
