@@ -17,6 +17,7 @@ packages=(
   can-utils                           # candump/cansend for the vcan smoke and HIL tests
   python3-can                         # python-can: independent SocketCAN peer (Debian /usr/bin/python3)
   python3-canmatrix                   # DBC reader: generates the firmware CAN codec at build time, checks it
+  gcc-riscv64-unknown-elf             # bare-metal rv32 compiler: the raw CAN path must build without soft-float
 )
 
 missing=()

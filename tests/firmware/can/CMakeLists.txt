@@ -114,3 +114,19 @@ if(CPSDRIVE_HAVE_GENERAL_REGS_ONLY)
             -mgeneral-regs-only -ffreestanding -nostdinc++ -I${PROJECT_BINARY_DIR}/firmware/generated/include
             -I${PROJECT_SOURCE_DIR}/firmware/include ${PROJECT_SOURCE_DIR}/firmware/src/can_phys.cpp)
 endif()
+
+# The same guarantee for the real target: the raw path (generated raw codec, packing, checked receive,
+# E2E) built for the soft MCU (rv32imc, no FPU) needs no soft-float routine; the physical path does.
+find_program(CPSDRIVE_RV32_CXX riscv64-unknown-elf-g++)
+find_program(CPSDRIVE_RV32_NM riscv64-unknown-elf-nm)
+set(rv32_includes "${PROJECT_BINARY_DIR}/firmware/generated/include|${PROJECT_SOURCE_DIR}/firmware/include")
+set(fw_src ${PROJECT_SOURCE_DIR}/firmware/src)
+cpsdrive_add_program_test(raw_path_builds_for_rv32_without_float LABEL firmware
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CPSDRIVE_RV32_CXX} -DNM=${CPSDRIVE_RV32_NM} "-DINCLUDES=${rv32_includes}"
+          "-DSOURCES=${PROJECT_BINARY_DIR}/firmware/generated/can_db_raw.cpp|${fw_src}/can_pack.cpp|${fw_src}/can_rx.cpp|${fw_src}/e2e.cpp"
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/rv32_raw -P ${CMAKE_CURRENT_SOURCE_DIR}/rv32_no_float.cmake)
+cpsdrive_add_expected_failure(phys_path_needs_float_on_rv32 LABEL firmware
+  REGEX "can_db_phys: needs soft-float"
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CPSDRIVE_RV32_CXX} -DNM=${CPSDRIVE_RV32_NM} "-DINCLUDES=${rv32_includes}"
+          "-DSOURCES=${PROJECT_BINARY_DIR}/firmware/generated/can_db_phys.cpp"
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/rv32_phys -P ${CMAKE_CURRENT_SOURCE_DIR}/rv32_no_float.cmake)
