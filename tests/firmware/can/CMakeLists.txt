@@ -66,8 +66,9 @@ cpsdrive_add_catch_test(test_contract_sizes LABEL firmware SOURCES test_contract
 # with one beam fewer / one action more must fail to compile, naming the broken tie.
 get_target_property(contract_sim_includes cpsdrive_sim_headers INTERFACE_INCLUDE_DIRECTORIES)
 get_target_property(contract_hls_includes cpsdrive_hls INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(contract_base_includes cpsdrive_base INTERFACE_INCLUDE_DIRECTORIES)
 string(REPLACE ";" "|" contract_includes
-       "${contract_sim_includes};${contract_hls_includes};${PROJECT_SOURCE_DIR}/firmware/include")
+       "${contract_sim_includes};${contract_hls_includes};${contract_base_includes};${PROJECT_SOURCE_DIR}/firmware/include")
 foreach(mutation beam action observation)
   if(mutation STREQUAL "beam")
     set(regex "beam count")
