@@ -13,3 +13,7 @@ find_package(PNG REQUIRED)
 # Boost.Asio (header-only, Debian libboost-dev) and threads: the host side and its test programs.
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
+# The CLI's option parsing (CLI11, header-only, Debian libcli11-dev) and its --json output
+# (nlohmann-json, header-only, Debian nlohmann-json3-dev): `cpsdrive` and the hls/ tools.
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)

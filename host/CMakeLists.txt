@@ -7,9 +7,10 @@ target_include_directories(cpsdrive_host_scr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cpsdrive_host_scr PUBLIC cpsdrive_sim_scr_bridge PRIVATE Boost::headers Threads::Threads)
 cpsdrive_warnings(cpsdrive_host_scr)
 
-# The shared argument parser of the CLI subcommands.
+# The option checks the CLI subcommands share (on CLI11) and their --json output (nlohmann-json).
 add_library(cpsdrive_host_cli_args STATIC cli/args.cpp)
 target_include_directories(cpsdrive_host_cli_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cpsdrive_host_cli_args PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json)
 cpsdrive_warnings(cpsdrive_host_cli_args)
 
 # The `cpsdrive` executable: main.cpp dispatches to the subcommands, one file each

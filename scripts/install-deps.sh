@@ -11,6 +11,8 @@ packages=(
   libbenchmark-dev                    # Google Benchmark
   python3                             # synthesizability checker, report scripts
   libpng-dev                          # PNG frames of the simulator's top-down renderer
+  libcli11-dev                        # CLI11: option parsing and subcommands of the cpsdrive CLI
+  nlohmann-json3-dev                  # nlohmann-json: the --json output of the CLI and the hls tools
   user-mode-linux                     # Linux kernel as a process: real vcan for SocketCAN tests in CI
   kmod                                # insmod, loads UML's can/vcan modules inside the guest
   iproute2                            # ip link: creates and raises vcan interfaces in the guest

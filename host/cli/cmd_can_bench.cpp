@@ -11,6 +11,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -20,6 +22,7 @@
 #include "can/bench/throughput.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "cli/json_output.hpp"
 #include "cli/progress.hpp"
 
 namespace cpsdrive::cli {
@@ -37,32 +40,13 @@ std::string fixed(double v, int digits) {
   return s.str();
 }
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_latency(const bench::latency_summary& s, const bench::ping_pong_result& r) {
-  std::ostringstream j;
-  j << "{\"count\": " << s.count << ", \"p50_us\": " << fixed(s.p50_us, 2)
-    << ", \"p90_us\": " << fixed(s.p90_us, 2) << ", \"p99_us\": " << fixed(s.p99_us, 2)
-    << ", \"mean_us\": " << fixed(s.mean_us, 2) << ", \"min_us\": " << fixed(s.min_us, 2)
-    << ", \"max_us\": " << fixed(s.max_us, 2) << ", \"round_trips_per_s\": " << fixed(s.round_trips_per_s, 1)
-    << ", \"e2e_errors\": " << r.e2e_errors << ", \"decode_errors\": " << r.decode_errors
-    << ", \"mismatches\": " << r.mismatches << ", \"error\": " << json_string(r.error) << "}";
-  return j.str();
+nlohmann::json json_latency(const bench::latency_summary& s, const bench::ping_pong_result& r) {
+  return {{"count", s.count},           {"p50_us", s.p50_us},
+          {"p90_us", s.p90_us},         {"p99_us", s.p99_us},
+          {"mean_us", s.mean_us},       {"min_us", s.min_us},
+          {"max_us", s.max_us},         {"round_trips_per_s", s.round_trips_per_s},
+          {"e2e_errors", r.e2e_errors}, {"decode_errors", r.decode_errors},
+          {"mismatches", r.mismatches}, {"error", r.error}};
 }
 
 // Temp file in the same directory, then rename: a reader never sees half a file.
@@ -85,34 +69,28 @@ void write_atomically(const std::string& path, const std::string& text) {
   }
 }
 
-int run_can_bench(std::span<const std::string_view> args) {
-  arg_parser p("cpsdrive can-bench",
-               "Measure the CAN stack on a SocketCAN interface (raw vs project round trips, lossless "
-               "throughput, control-step bus load). Run it inside UML on vcan. See docs/can-bench.md.");
-  p.add_option("interface", "IFACE", "SocketCAN interface", "vcan0");
-  p.add_option("round-trips", "N", "recorded round trips per kind (raw and project)", "2000");
-  p.add_option("warmup", "N", "unrecorded round trips per kind, spread over the blocks", "200");
-  p.add_option("blocks", "B", "alternating raw/project blocks per kind (noise hits both alike)", "4");
-  p.add_option("frames", "M", "frames of the throughput run", "20000");
-  p.add_option("rcvbuf", "BYTES", "SO_RCVBUF of the throughput receiver (1 MiB loses frames in UML)",
-               "4194304");
-  p.add_option("max-overhead", "PCT", "fail when the project's p50 exceeds raw p50 by more than PCT %", "10");
-  p.add_option("json", "FILE", "also write all figures as JSON to FILE (atomically)", "");
-  p.parse(args);
-  if (p.help_requested()) {
-    std::cout << p.help_text();
-    return exit_ok;
-  }
-  const std::string iface = p.value("interface");
-  const auto round_trips = static_cast<std::size_t>(p.integer("round-trips", 1, 10'000'000));
-  const auto warmup = static_cast<std::size_t>(p.integer("warmup", 0, 10'000'000));
-  const auto blocks = static_cast<std::size_t>(p.integer("blocks", 1, 1000));
-  const auto frames = static_cast<std::size_t>(p.integer("frames", 1, 100'000'000));
-  const auto rcvbuf = static_cast<int>(p.integer("rcvbuf", 0, 1 << 30));
-  const double max_overhead = p.real("max-overhead", 0.0, 1e9);
-  const std::string json_path = p.value("json");
+struct bench_options {
+  std::string interface = "vcan0";
+  std::size_t round_trips = 2000;
+  std::size_t warmup = 200;
+  std::size_t blocks = 4;
+  std::size_t frames = 20000;
+  int rcvbuf = 4194304;
+  double max_overhead = 10.0;
+  bool json = false;
+  std::string json_file;
+};
+
+int run_can_bench(const bench_options& opt) {
+  const std::string& iface = opt.interface;
+  const std::size_t round_trips = opt.round_trips;
+  const std::size_t warmup = opt.warmup;
+  const std::size_t blocks = opt.blocks;
+  const std::size_t frames = opt.frames;
+  const int rcvbuf = opt.rcvbuf;
+  const double max_overhead = opt.max_overhead;
   if (round_trips < blocks) {
-    throw usage_error("option '--round-trips': " + std::to_string(round_trips) + " is fewer than the " +
+    throw usage_error("--round-trips: value " + std::to_string(round_trips) + " is fewer than the " +
                       std::to_string(blocks) + " blocks (--blocks)");
   }
 
@@ -229,56 +207,118 @@ int run_can_bench(std::span<const std::string_view> args) {
   if (!load.inproc_agrees) failures.push_back("inproc_medium load disagrees with the worst-case bits");
   t << "\nverdict: " << (failures.empty() ? "PASS" : "FAIL") << " (p50 overhead " << fixed(over_p50, 1)
     << " %, limit " << fixed(max_overhead, 1) << " %)\n";
-  std::cout << t.str() << std::flush;
+  if (!opt.json) std::cout << t.str() << std::flush;
 
-  if (!json_path.empty()) {
-    std::ostringstream j;
-    j << "{\n  \"interface\": " << json_string(iface) << ",\n  \"round_trips\": " << round_trips
-      << ",\n  \"warmup\": " << warmup << ",\n  \"blocks\": " << blocks
-      << ",\n  \"raw\": " << json_latency(raw, raw_total)
-      << ",\n  \"project\": " << json_latency(project, project_total)
-      << ",\n  \"overhead_pct\": {\"p50\": " << fixed(over_p50, 2) << ", \"p99\": " << fixed(over_p99, 2)
-      << ", \"mean\": " << fixed(over_mean, 2) << "},\n  \"codec_us_per_round_trip\": " << fixed(codec_us, 3)
-      << ",\n  \"max_overhead_pct\": " << fixed(max_overhead, 2)
-      << ",\n  \"throughput\": {\"frames\": " << frames << ", \"sent\": " << tp.sent
-      << ", \"received\": " << tp.received << ", \"missing\": " << tp.missing
-      << ", \"duplicates\": " << tp.duplicates << ", \"out_of_order\": " << tp.out_of_order
-      << ", \"rx_dropped\": " << tp.rx_dropped << ", \"tx_retries\": " << tp.tx_retries
-      << ", \"tx_failed\": " << tp.tx_failed << ", \"seconds\": " << fixed(tp.seconds, 6)
-      << ", \"frames_per_s\": " << fixed(tp.frames_per_s, 1)
-      << ", \"send_seconds\": " << fixed(tp.send_seconds, 6)
-      << ", \"send_frames_per_s\": " << fixed(tp.send_frames_per_s, 1)
-      << ", \"rcvbuf_requested\": " << tp.rcvbuf_requested
-      << ", \"rcvbuf_effective\": " << tp.rcvbuf_effective << ", \"rmem_max\": " << tp.rmem_max
-      << ", \"rcvbuf_capped\": " << (tp.rcvbuf_capped ? "true" : "false")
-      << ", \"rcvbuf_forced\": " << (tp.rcvbuf_forced ? "true" : "false")
-      << ", \"rcvbuf_final\": " << tp.rcvbuf_final << ", \"lossless\": " << (tp.lossless() ? "true" : "false")
-      << ", \"error\": " << json_string(tp.error)
-      << "},\n  \"bus_load\": {\"bitrate_bps\": " << fixed(load.bitrate_bps, 0)
-      << ", \"step_ms\": " << fixed(load.step_ms, 3) << ", \"frames\": [";
-    for (std::size_t i = 0; i < load.frames.size(); ++i) {
-      const bench::frame_bits& f = load.frames[i];
-      j << (i == 0 ? "" : ", ") << "{\"name\": " << json_string(f.name) << ", \"id\": " << f.id
-        << ", \"nominal_bits\": " << f.nominal << ", \"exact_bits\": " << f.exact
-        << ", \"stuff_bits\": " << f.stuff << ", \"worst_bits\": " << f.worst << "}";
+  if (opt.json || !opt.json_file.empty()) {
+    nlohmann::json frames_bits = nlohmann::json::array();
+    for (const bench::frame_bits& f : load.frames) {
+      frames_bits.push_back({{"name", f.name},
+                             {"id", f.id},
+                             {"nominal_bits", f.nominal},
+                             {"exact_bits", f.exact},
+                             {"stuff_bits", f.stuff},
+                             {"worst_bits", f.worst}});
     }
-    j << "], \"nominal_bits\": " << load.nominal_bits << ", \"exact_bits\": " << load.exact_bits
-      << ", \"worst_bits\": " << load.worst_bits << ", \"nominal_pct\": " << fixed(load.nominal_pct, 4)
-      << ", \"exact_pct\": " << fixed(load.exact_pct, 4) << ", \"worst_pct\": " << fixed(load.worst_pct, 4)
-      << ", \"inproc_bits\": " << load.inproc_bits << ", \"inproc_pct\": " << fixed(load.inproc_pct, 4)
-      << ", \"inproc_agrees\": " << (load.inproc_agrees ? "true" : "false") << "},\n  \"failures\": [";
-    for (std::size_t i = 0; i < failures.size(); ++i) j << (i == 0 ? "" : ", ") << json_string(failures[i]);
-    j << "],\n  \"pass\": " << (failures.empty() ? "true" : "false") << "\n}\n";
-    write_atomically(json_path, j.str());
+    const nlohmann::json j = {{"command", "can-bench"},
+                              {"interface", iface},
+                              {"round_trips", round_trips},
+                              {"warmup", warmup},
+                              {"blocks", blocks},
+                              {"raw", json_latency(raw, raw_total)},
+                              {"project", json_latency(project, project_total)},
+                              {"overhead_pct", {{"p50", over_p50}, {"p99", over_p99}, {"mean", over_mean}}},
+                              {"codec_us_per_round_trip", codec_us},
+                              {"max_overhead_pct", max_overhead},
+                              {"throughput",
+                               {{"frames", frames},
+                                {"sent", tp.sent},
+                                {"received", tp.received},
+                                {"missing", tp.missing},
+                                {"duplicates", tp.duplicates},
+                                {"out_of_order", tp.out_of_order},
+                                {"rx_dropped", tp.rx_dropped},
+                                {"tx_retries", tp.tx_retries},
+                                {"tx_failed", tp.tx_failed},
+                                {"seconds", tp.seconds},
+                                {"frames_per_s", tp.frames_per_s},
+                                {"send_seconds", tp.send_seconds},
+                                {"send_frames_per_s", tp.send_frames_per_s},
+                                {"rcvbuf_requested", tp.rcvbuf_requested},
+                                {"rcvbuf_effective", tp.rcvbuf_effective},
+                                {"rmem_max", tp.rmem_max},
+                                {"rcvbuf_capped", tp.rcvbuf_capped},
+                                {"rcvbuf_forced", tp.rcvbuf_forced},
+                                {"rcvbuf_final", tp.rcvbuf_final},
+                                {"lossless", tp.lossless()},
+                                {"error", tp.error}}},
+                              {"bus_load",
+                               {{"bitrate_bps", load.bitrate_bps},
+                                {"step_ms", load.step_ms},
+                                {"frames", frames_bits},
+                                {"nominal_bits", load.nominal_bits},
+                                {"exact_bits", load.exact_bits},
+                                {"worst_bits", load.worst_bits},
+                                {"nominal_pct", load.nominal_pct},
+                                {"exact_pct", load.exact_pct},
+                                {"worst_pct", load.worst_pct},
+                                {"inproc_bits", load.inproc_bits},
+                                {"inproc_pct", load.inproc_pct},
+                                {"inproc_agrees", load.inproc_agrees}}},
+                              {"failures", failures},
+                              {"pass", failures.empty()}};
+    if (opt.json) print_json(j);
+    if (!opt.json_file.empty()) write_atomically(opt.json_file, j.dump(2) + "\n");
   }
 
   for (const std::string& f : failures) std::cerr << "can-bench: FAIL: " << f << "\n";
   return failures.empty() ? exit_ok : exit_failure;
 }
 
+command_runner setup_can_bench(CLI::App& app) {
+  auto o = std::make_shared<bench_options>();
+  app.footer(
+      "Measures the CAN stack on a SocketCAN interface (raw vs project round trips, lossless throughput,\n"
+      "control-step bus load). Run it inside UML on vcan. Exit 1 on loss, E2E errors or a p50 overhead\n"
+      "above --max-overhead. See docs/can-bench.md.");
+  app.add_option("--interface", o->interface, "SocketCAN interface")
+      ->type_name("IFACE")
+      ->check(not_empty())
+      ->capture_default_str();
+  app.add_option("--round-trips", o->round_trips, "recorded round trips per kind (raw and project)")
+      ->type_name("N")
+      ->check(integer_in(1, 10'000'000))
+      ->capture_default_str();
+  app.add_option("--warmup", o->warmup, "unrecorded round trips per kind, spread over the blocks")
+      ->type_name("N")
+      ->check(integer_in(0, 10'000'000))
+      ->capture_default_str();
+  app.add_option("--blocks", o->blocks, "alternating raw/project blocks per kind (noise hits both alike)")
+      ->type_name("B")
+      ->check(integer_in(1, 1000))
+      ->capture_default_str();
+  app.add_option("--frames", o->frames, "frames of the throughput run")
+      ->type_name("M")
+      ->check(integer_in(1, 100'000'000))
+      ->capture_default_str();
+  app.add_option("--rcvbuf", o->rcvbuf, "SO_RCVBUF of the throughput receiver (1 MiB loses frames in UML)")
+      ->type_name("BYTES")
+      ->check(integer_in(0, 1 << 30))
+      ->capture_default_str();
+  app.add_option("--max-overhead", o->max_overhead,
+                 "fail when the project's p50 exceeds raw p50 by more than PCT %")
+      ->type_name("PCT")
+      ->check(real_in(0.0, 1e9))
+      ->capture_default_str();
+  app.add_flag("--json", o->json, "print all figures as one JSON document on stdout instead of the table");
+  app.add_option("--json-file", o->json_file, "also write all figures as JSON to FILE (atomically)")
+      ->type_name("FILE")
+      ->check(not_empty());
+  return [o] { return run_can_bench(*o); };
+}
+
 const command_registration bench_registration{
     {"can-bench", "measure the CAN stack on vcan: raw vs project round trips, throughput, bus load",
-     run_can_bench}};
+     setup_can_bench}};
 
 }  // namespace
 }  // namespace cpsdrive::cli

@@ -5,6 +5,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -19,26 +20,18 @@
 namespace cpsdrive::cli {
 namespace {
 
-int run_can_dump(std::span<const std::string_view> args) {
-  arg_parser p("cpsdrive can-dump", "Record a CAN interface as a candump -L log. See docs/can-bus.md.");
-  p.add_option("interface", "IFACE", "SocketCAN interface", "vcan0");
-  p.add_option("out", "FILE", "log file; - = stdout", "-");
-  p.add_option("count", "N", "stop after N frames; 0 = no limit", "0");
-  p.add_option("seconds", "S", "stop after S seconds; 0 = no limit", "0");
-  p.add_flag("fd", "also receive CAN FD frames (the interface's MTU must be 72)");
-  p.add_flag("errors", "record error frames too");
-  p.parse(args);
-  if (p.help_requested()) {
-    std::cout << p.help_text();
-    return exit_ok;
-  }
-  host::can::socketcan_options o;
-  o.interface = p.value("interface");
-  o.fd = p.flag("fd");
-  o.deliver_error_frames = p.flag("errors");
-  const auto count = static_cast<std::size_t>(p.unsigned_integer("count"));
-  const double seconds = p.real("seconds", 0.0, 1e6);
-  const std::string out_path = p.value("out");
+struct dump_options {
+  host::can::socketcan_options bus;
+  std::uint64_t count = 0;
+  double seconds = 0.0;
+  std::string out_path = "-";
+};
+
+int run_can_dump(const dump_options& d) {
+  const host::can::socketcan_options& o = d.bus;
+  const auto count = static_cast<std::size_t>(d.count);
+  const double seconds = d.seconds;
+  const std::string& out_path = d.out_path;
 
   std::ofstream file;
   if (out_path != "-") {
@@ -79,34 +72,25 @@ int run_can_dump(std::span<const std::string_view> args) {
   return exit_ok;
 }
 
-int run_can_replay(std::span<const std::string_view> args) {
-  arg_parser p("cpsdrive can-replay",
-               "Replay a candump -L log onto a CAN interface, keeping its timing. See docs/can-bus.md.");
-  p.add_option("interface", "IFACE", "SocketCAN interface to send on", "vcan0");
-  p.add_option("log", "FILE", "the candump -L log", "");
-  p.add_option("speed", "X", "2 = twice as fast; 0 = no waiting between frames", "1");
-  p.add_option("only", "IFACE", "replay only the frames logged on this interface", "");
-  p.add_flag("fd", "the interface carries CAN FD (MTU 72)");
-  p.parse(args);
-  if (p.help_requested()) {
-    std::cout << p.help_text();
-    return exit_ok;
-  }
-  const std::string path = p.value("log");
-  if (path.empty()) throw usage_error("option '--log' is required");
+struct replay_options {
+  host::can::socketcan_options bus;
+  std::string log;
+  double speed = 1.0;
+  std::string only;
+};
+
+int run_can_replay(const replay_options& r) {
+  const std::string& path = r.log;
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open the log '" + path + "'");
   const host::can::parsed_log log = host::can::read_log(in);
   if (log.error) {
     throw std::runtime_error(path + ":" + std::to_string(log.error->line) + ": " + log.error->message);
   }
-  host::can::socketcan_options o;
-  o.interface = p.value("interface");
-  o.fd = p.flag("fd");
+  const host::can::socketcan_options& o = r.bus;
   boost::asio::io_context io;
   host::can::socketcan_bus bus(io, o);
-  host::can::log_replayer replay(io, bus, log.entries,
-                                 host::can::replay_options{p.real("speed", 0.0, 1e6), p.value("only")});
+  host::can::log_replayer replay(io, bus, log.entries, host::can::replay_options{r.speed, r.only});
   boost::system::error_code failure;
   std::size_t sent = 0;
   replay.start([&](const boost::system::error_code& ec, std::size_t n) {
@@ -121,10 +105,51 @@ int run_can_replay(std::span<const std::string_view> args) {
   return exit_ok;
 }
 
+command_runner setup_can_dump(CLI::App& app) {
+  auto d = std::make_shared<dump_options>();
+  app.footer("Records a CAN interface as a candump -L log. See docs/can-bus.md.");
+  app.add_option("--interface", d->bus.interface, "SocketCAN interface")
+      ->type_name("IFACE")
+      ->check(not_empty())
+      ->capture_default_str();
+  app.add_option("--out", d->out_path, "log file; - = stdout")
+      ->type_name("FILE")
+      ->check(not_empty())
+      ->capture_default_str();
+  app.add_option("--count", d->count, "stop after N frames; 0 = no limit")
+      ->type_name("N")
+      ->check(whole_number())
+      ->capture_default_str();
+  app.add_option("--seconds", d->seconds, "stop after S seconds; 0 = no limit")
+      ->type_name("S")
+      ->check(real_in(0.0, 1e6))
+      ->capture_default_str();
+  app.add_flag("--fd", d->bus.fd, "also receive CAN FD frames (the interface's MTU must be 72)");
+  app.add_flag("--errors", d->bus.deliver_error_frames, "record error frames too");
+  return [d] { return run_can_dump(*d); };
+}
+
+command_runner setup_can_replay(CLI::App& app) {
+  auto r = std::make_shared<replay_options>();
+  app.footer("Replays a candump -L log onto a CAN interface, keeping its timing. See docs/can-bus.md.");
+  app.add_option("--interface", r->bus.interface, "SocketCAN interface to send on")
+      ->type_name("IFACE")
+      ->check(not_empty())
+      ->capture_default_str();
+  app.add_option("--log", r->log, "the candump -L log")->type_name("FILE")->check(not_empty())->required();
+  app.add_option("--speed", r->speed, "2 = twice as fast; 0 = no waiting between frames")
+      ->type_name("X")
+      ->check(real_in(0.0, 1e6))
+      ->capture_default_str();
+  app.add_option("--only", r->only, "replay only the frames logged on this interface")->type_name("IFACE");
+  app.add_flag("--fd", r->bus.fd, "the interface carries CAN FD (MTU 72)");
+  return [r] { return run_can_replay(*r); };
+}
+
 const command_registration dump_registration{
-    {"can-dump", "record a CAN interface as a candump -L log", run_can_dump}};
+    {"can-dump", "record a CAN interface as a candump -L log", setup_can_dump}};
 const command_registration replay_registration{
-    {"can-replay", "replay a candump -L log onto a CAN interface", run_can_replay}};
+    {"can-replay", "replay a candump -L log onto a CAN interface", setup_can_replay}};
 
 }  // namespace
 }  // namespace cpsdrive::cli

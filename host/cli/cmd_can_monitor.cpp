@@ -7,6 +7,8 @@
 #include <charconv>
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -16,6 +18,7 @@
 #include "can/socketcan_bus.hpp"
 #include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "cli/json_output.hpp"
 #include "cpsdrive/fw/can_messages.h"
 #include "cpsdrive/fw/can_rx.h"
 
@@ -28,11 +31,15 @@ std::string hex_id(std::uint32_t id) {
   return buf;
 }
 
-// "SENSOR_EGO accepted e2e=ok gear=4 speed=30.5 ..." for one frame.
-std::string describe_frame(fw::message_rx& rx, const host::can::frame& f) {
+struct frame_report {
+  std::string line;     // "SENSOR_EGO accepted e2e=ok gear=4 speed=30.5 ..."
+  std::string verdict;  // fw::rx_verdict_name, or "ignored" for frames the message set cannot hold
+};
+
+frame_report describe_frame(fw::message_rx& rx, const host::can::frame& f) {
   const auto converted = host::can::to_fw_frame(f);
   if (const auto* why = std::get_if<std::string>(&converted)) {
-    return host::can::format_frame(f) + " - ignored (" + *why + ")";
+    return {host::can::format_frame(f) + " - ignored (" + *why + ")", "ignored"};
   }
   const fw::can_frame& frame = std::get<fw::can_frame>(converted);
   double values[fw::max_signals_per_message] = {};
@@ -58,38 +65,35 @@ std::string describe_frame(fw::message_rx& rx, const host::can::frame& f) {
       line += std::string(" ") + s.name + "=" + value;
     }
   }
-  return line;
+  return {line, fw::rx_verdict_name(r.verdict)};
 }
 
-int run_can_monitor(std::span<const std::string_view> args) {
-  arg_parser p(
-      "cpsdrive can-monitor",
-      "Check every frame on a CAN interface against the message set (id, length, E2E CRC and\n"
-      "alive counter, value ranges) and print one verdict line per frame. See docs/can-messages.md.");
-  p.add_option("interface", "IFACE", "SocketCAN interface", "vcan0");
-  p.add_option("count", "N", "stop after N frames; 0 = until SIGINT/SIGTERM", "0");
-  p.add_option("max-delta", "N", "largest alive-counter jump accepted as ok_some_lost, 1..14", "2");
-  p.parse(args);
-  if (p.help_requested()) {
-    std::cout << p.help_text();
-    return exit_ok;
-  }
-  host::can::socketcan_options o;
-  o.interface = p.value("interface");
-  const auto count = p.unsigned_integer("count");
+struct monitor_options {
+  host::can::socketcan_options bus;
+  std::uint64_t count = 0;
+  int max_delta = 2;
+  bool json = false;
+};
+
+int run_can_monitor(const monitor_options& m) {
+  const host::can::socketcan_options& o = m.bus;
+  const std::uint64_t count = m.count;
   fw::message_rx rx{};
-  fw::message_rx_init(&rx, static_cast<std::uint8_t>(p.integer("max-delta", 1, 14)));
+  fw::message_rx_init(&rx, static_cast<std::uint8_t>(m.max_delta));
 
   boost::asio::io_context io;
   host::can::socketcan_bus bus(io, o);
   boost::asio::signal_set signals(io, SIGINT, SIGTERM);
   signals.async_wait([&](const boost::system::error_code&, int) { io.stop(); });
   std::uint64_t seen = 0;
+  std::map<std::string, std::uint64_t> verdicts;  // sorted: a stable order in the text and the JSON
   boost::system::error_code failure;
   host::can::receive_each(
       bus,
       [&](const host::can::frame& f) {
-        std::cout << describe_frame(rx, f) << std::endl;
+        const frame_report report = describe_frame(rx, f);
+        ++verdicts[report.verdict];
+        if (!m.json) std::cout << report.line << std::endl;
         return count == 0 || ++seen < count;
       },
       [&](const boost::system::error_code& ec) {
@@ -99,35 +103,40 @@ int run_can_monitor(std::span<const std::string_view> args) {
   std::cerr << "can-monitor: listening on " << o.interface << std::endl;
   io.run();
   if (failure) throw std::runtime_error("receive on " + o.interface + " failed: " + failure.message());
+  std::uint64_t frames = 0;
+  for (const auto& [verdict, n] : verdicts) frames += n;
+  if (m.json) {
+    print_json(
+        {{"command", "can-monitor"}, {"interface", o.interface}, {"frames", frames}, {"verdicts", verdicts}});
+  } else {
+    std::cerr << "can-monitor: " << frames << " frames";
+    for (const auto& [verdict, n] : verdicts) std::cerr << ", " << verdict << " " << n;
+    std::cerr << std::endl;
+  }
   return exit_ok;
 }
 
-int run_can_encode(std::span<const std::string_view> args) {
-  // Positional "name=value" pairs do not fit the option parser: split them off first.
-  std::vector<std::string_view> options;
-  std::vector<std::string_view> assignments;
-  for (std::string_view a : args) {
-    const bool assignment = !a.starts_with("--") && a.find('=') != std::string_view::npos;
-    (assignment ? assignments : options).push_back(a);
-  }
-  arg_parser p("cpsdrive can-encode",
-               "Encode one message of the set from physical values and print it in cansend's syntax:\n"
-               "  cpsdrive can-encode --message SENSOR_EGO alive_counter=3 gear=4 speed=30 ...\n"
-               "Signals not given are 0 (crc is computed for protected messages).");
-  p.add_option("message", "NAME", "message name, e.g. SENSOR_EGO", "");
-  p.parse(options);
-  if (p.help_requested()) {
-    std::cout << p.help_text();
-    return exit_ok;
-  }
-  const std::string name = p.value("message");
+struct encode_options {
+  std::string message;
+  std::vector<std::string> assignments;  // "signal=value"
+};
+
+std::vector<std::string> message_names() {
+  std::vector<std::string> names;
+  for (const fw::message_desc& d : fw::message_table) names.emplace_back(d.name);
+  return names;
+}
+
+int run_can_encode(const encode_options& e) {
+  const std::string& name = e.message;
   const fw::message_desc* m = nullptr;
   for (const fw::message_desc& d : fw::message_table) {
     if (name == d.name) m = &d;
   }
-  if (m == nullptr) throw usage_error("option '--message': unknown message '" + name + "'");
+  if (m == nullptr) throw usage_error("--message: unknown message '" + name + "'");  // one_of() checked it
   double values[fw::max_signals_per_message] = {};
-  for (std::string_view a : assignments) {
+  for (const std::string& assignment : e.assignments) {
+    const std::string_view a = assignment;
     const auto eq = a.find('=');
     if (eq == std::string_view::npos)
       throw usage_error("expected signal=value, got '" + std::string(a) + "'");
@@ -154,11 +163,48 @@ int run_can_encode(std::span<const std::string_view> args) {
   return exit_ok;
 }
 
+command_runner setup_can_monitor(CLI::App& app) {
+  auto m = std::make_shared<monitor_options>();
+  app.footer(
+      "Checks every frame on a CAN interface against the message set (id, length, E2E CRC and alive\n"
+      "counter, value ranges) and prints one verdict line per frame on stdout, then the counts per\n"
+      "verdict on stderr (with --json: only the counts, as JSON on stdout). See docs/can-messages.md.");
+  app.add_option("--interface", m->bus.interface, "SocketCAN interface")
+      ->type_name("IFACE")
+      ->check(not_empty())
+      ->capture_default_str();
+  app.add_option("--count", m->count, "stop after N frames; 0 = until SIGINT/SIGTERM")
+      ->type_name("N")
+      ->check(whole_number())
+      ->capture_default_str();
+  app.add_option("--max-delta", m->max_delta, "largest alive-counter jump accepted as ok_some_lost")
+      ->type_name("N")
+      ->check(integer_in(1, 14))
+      ->capture_default_str();
+  app.add_flag("--json", m->json,
+               "print the counts per verdict as one JSON document on stdout, no frame lines");
+  return [m] { return run_can_monitor(*m); };
+}
+
+command_runner setup_can_encode(CLI::App& app) {
+  auto e = std::make_shared<encode_options>();
+  app.footer(
+      "Encodes one message of the set from physical values and prints it in cansend's syntax:\n"
+      "  cpsdrive can-encode --message SENSOR_EGO alive_counter=3 gear=4 speed=30 ...\n"
+      "Signals not given are 0 (crc is computed for protected messages).");
+  app.add_option("--message", e->message, "message name, e.g. SENSOR_EGO")
+      ->type_name("NAME")
+      ->check(one_of(message_names()))
+      ->required();
+  app.add_option("assignments", e->assignments, "physical signal values")->type_name("SIGNAL=VALUE");
+  return [e] { return run_can_encode(*e); };
+}
+
 const command_registration monitor_registration{
     {"can-monitor", "check frames on a CAN interface against the message set (E2E, ranges)",
-     run_can_monitor}};
+     setup_can_monitor}};
 const command_registration encode_registration{
-    {"can-encode", "encode a message of the set, printed for cansend", run_can_encode}};
+    {"can-encode", "encode a message of the set, printed for cansend", setup_can_encode}};
 
 }  // namespace
 }  // namespace cpsdrive::cli

@@ -1,11 +1,14 @@
 // `cpsdrive render`: an episode of the platoon world, driven by the reference driver, drawn from above
 // as a PNG frame sequence plus a whole-track overview (sim/ render_episode, docs/sim-render.md).
+#include <chrono>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "cli/json_output.hpp"
 #include "cli/progress.hpp"
 #include "cpsdrive/sim/conditions.hpp"
 #include "cpsdrive/sim/render_episode.hpp"
@@ -14,8 +17,11 @@
 namespace cpsdrive::cli {
 namespace {
 
-// "800x600" -> (800, 600), each in 16..4096.
-void parse_size(const std::string& text, int& width, int& height) {
+constexpr int min_side_px = 16;
+constexpr int max_side_px = 4096;
+
+// "800x600" -> (800, 600), or false.
+bool parse_size(const std::string& text, int& width, int& height) {
   const auto x = text.find('x');
   const auto dimension = [&](const std::string& part) {
     if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos || part.size() > 4)
@@ -24,66 +30,127 @@ void parse_size(const std::string& text, int& width, int& height) {
   };
   width = x == std::string::npos ? -1 : dimension(text.substr(0, x));
   height = x == std::string::npos ? -1 : dimension(text.substr(x + 1));
-  if (width < 16 || width > 4096 || height < 16 || height > 4096) {
-    throw usage_error("option '--size': expected WxH with 16..4096 pixels each (e.g. 800x600), got '" + text +
-                      "'");
-  }
+  return width >= min_side_px && width <= max_side_px && height >= min_side_px && height <= max_side_px;
 }
 
-int run_render(std::span<const std::string_view> args) {
-  arg_parser p(
-      "cpsdrive render",
-      "Drive an episode with the reference driver and draw it from above: <out>/frame_00000.png ...\n"
-      "and <out>/overview.png. See docs/sim-render.md.");
-  p.add_option("track", "NAME", "built-in track", "oval");
-  p.add_option("seed", "N", "world seed", "1");
-  p.add_option("weather", "W", "clear, rain or fog", "clear");
-  p.add_option("traffic", "N", "traffic cars, 0..64", "6");
-  p.add_option("steps", "N", "control steps of 20 ms", "500");
-  p.add_option("every", "K", "a frame every K steps", "5");
-  p.add_option("out", "DIR", "output folder, created if missing", "render-out");
-  p.add_option("size", "WxH", "frame size in pixels", "800x600");
-  p.add_option("view", "V", "follow (heading up), north (north up) or track (whole track)", "follow");
-  p.add_option("mpp", "M", "metres per pixel of the follow views", "0.25");
-  p.add_flag("no-stop", "keep driving after a collision or leaving the road");
-  p.add_flag("quiet", "no progress lines");
-  p.parse(args);
-  if (p.help_requested()) {
-    std::cout << p.help_text();
-    return exit_ok;
-  }
-  sim::render_episode_options o;
-  o.track_name = p.choice("track", sim::builtin_track_names());
-  o.seed = p.unsigned_integer("seed");
-  const std::vector<std::string> skies{"clear", "rain", "fog"};
-  o.sky = *sim::parse_weather(p.choice("weather", skies));
-  o.traffic_cars = static_cast<int>(p.integer("traffic", 0, 64));
-  o.steps = static_cast<int>(p.integer("steps", 1, 10'000'000));
-  o.every = static_cast<int>(p.integer("every", 1, 10'000'000));
-  o.out_dir = p.value("out");
-  if (o.out_dir.empty()) throw usage_error("option '--out': empty path");
-  parse_size(p.value("size"), o.width_px, o.height_px);
-  const std::vector<std::string> views{"follow", "north", "track"};
-  const std::string view = p.choice("view", views);
-  o.view = view == "follow"  ? sim::render_view::follow_heading_up
-           : view == "north" ? sim::render_view::follow_north_up
-                             : sim::render_view::whole_track;
-  o.metres_per_pixel = p.real("mpp", 0.01, 100.0);
-  o.stop_on_termination = !p.flag("no-stop");
-  const bool quiet = p.flag("quiet");
+CLI::Validator frame_size() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        int w = 0, h = 0;
+        if (parse_size(text, w, h)) return {};
+        return "expected WxH with " + std::to_string(min_side_px) + ".." + std::to_string(max_side_px) +
+               " pixels each (e.g. 800x600), got '" + text + "'";
+      },
+      "", "frame_size");
+}
+
+struct render_options {
+  sim::render_episode_options episode;
+  std::string weather = "clear";
+  std::string out_dir = "render-out";
+  std::string size = "800x600";
+  std::string view = "follow";
+  bool no_stop = false;
+  bool quiet = false;
+  bool json = false;
+};
+
+int run_render(render_options& ro) {
+  sim::render_episode_options& o = ro.episode;
+  o.sky = *sim::parse_weather(ro.weather);
+  o.out_dir = ro.out_dir;
+  parse_size(ro.size, o.width_px, o.height_px);  // checked by frame_size()
+  o.view = ro.view == "follow"  ? sim::render_view::follow_heading_up
+           : ro.view == "north" ? sim::render_view::follow_north_up
+                                : sim::render_view::whole_track;
+  o.stop_on_termination = !ro.no_stop;
 
   progress_line progress("render:", "steps");
+  const auto started = std::chrono::steady_clock::now();
   const sim::render_episode_result r = sim::render_episode(o, [&](const sim::render_progress& s) {
-    if (!quiet) progress.update(s.step, s.steps);
+    if (!ro.quiet) progress.update(s.step, s.steps);
   });
-  std::cout << "render: " << r.steps_run << " steps, " << r.frames << " frames in " << o.out_dir.string()
-            << ", overview " << r.overview_path.string() << (r.collision ? ", ended by a collision" : "")
-            << (r.off_road ? ", ended off the road" : "") << std::endl;
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (ro.json) {
+    print_json({{"command", "render"},
+                {"track", o.track_name},
+                {"seed", o.seed},
+                {"weather", ro.weather},
+                {"view", ro.view},
+                {"width_px", o.width_px},
+                {"height_px", o.height_px},
+                {"steps_asked", o.steps},
+                {"steps", r.steps_run},
+                {"frame_every_steps", o.every},
+                {"frames", r.frames},
+                {"out_dir", o.out_dir.string()},
+                {"overview_path", r.overview_path.string()},
+                {"collision", r.collision},
+                {"off_road", r.off_road},
+                {"wall_seconds", wall_s},
+                {"frames_per_second", wall_s > 0.0 ? static_cast<double>(r.frames) / wall_s : 0.0}});
+  } else {
+    std::cout << "render: " << r.steps_run << " steps, " << r.frames << " frames in " << o.out_dir.string()
+              << ", overview " << r.overview_path.string() << (r.collision ? ", ended by a collision" : "")
+              << (r.off_road ? ", ended off the road" : "") << std::endl;
+  }
   return exit_ok;
 }
 
+command_runner setup_render(CLI::App& app) {
+  auto o = std::make_shared<render_options>();
+  sim::render_episode_options& e = o->episode;  // its defaults are the options' defaults
+  app.footer(
+      "Drives an episode with the reference driver and draws it from above: <out>/frame_00000.png ...\n"
+      "and <out>/overview.png. See docs/sim-render.md.");
+  app.add_option("--track", e.track_name, "built-in track")
+      ->type_name("NAME")
+      ->check(one_of(sim::builtin_track_names()))
+      ->capture_default_str();
+  app.add_option("--seed", e.seed, "world seed")
+      ->type_name("N")
+      ->check(whole_number())
+      ->capture_default_str();
+  app.add_option("--weather", o->weather, "sky")
+      ->type_name("W")
+      ->check(one_of({"clear", "rain", "fog"}))
+      ->capture_default_str();
+  app.add_option("--traffic", e.traffic_cars, "traffic cars")
+      ->type_name("N")
+      ->check(integer_in(0, 64))
+      ->capture_default_str();
+  app.add_option("--steps", e.steps, "control steps of 20 ms")
+      ->type_name("N")
+      ->check(integer_in(1, 10'000'000))
+      ->capture_default_str();
+  app.add_option("--every", e.every, "a frame every K steps")
+      ->type_name("K")
+      ->check(integer_in(1, 10'000'000))
+      ->capture_default_str();
+  app.add_option("--out", o->out_dir, "output folder, created if missing")
+      ->type_name("DIR")
+      ->check(not_empty())
+      ->capture_default_str();
+  app.add_option("--size", o->size, "frame size in pixels, 16..4096 each")
+      ->type_name("WxH")
+      ->check(frame_size())
+      ->capture_default_str();
+  app.add_option("--view", o->view, "follow (heading up), north (north up) or track (whole track)")
+      ->type_name("V")
+      ->check(one_of({"follow", "north", "track"}))
+      ->capture_default_str();
+  app.add_option("--mpp", e.metres_per_pixel, "metres per pixel of the follow views")
+      ->type_name("M")
+      ->check(real_in(0.01, 100.0))
+      ->capture_default_str();
+  app.add_flag("--no-stop", o->no_stop, "keep driving after a collision or leaving the road");
+  app.add_flag("--quiet", o->quiet, "no progress lines (on stderr)");
+  app.add_flag("--json", o->json, "print the summary as one JSON document on stdout");
+  return [o] { return run_render(*o); };
+}
+
 const command_registration registration{
-    {"render", "draw an episode from above as PNG frames and a track overview", run_render}};
+    {"render", "draw an episode from above as PNG frames and a track overview", setup_render}};
 
 }  // namespace
 }  // namespace cpsdrive::cli

@@ -1,17 +1,20 @@
 // `cpsdrive scr-server`: the simulator behind TORCS' scr_server UDP protocol (host/scr/).
-// Prints "listening on <addr>:<port>" on stdout (flushed: with --port 0 it is how a caller learns
-// the port), a status line on stderr every few seconds, and exits 0 after ***shutdown*** (max
-// steps, crash with --end-on-crash, SIGINT, SIGTERM).
+// Prints "listening on <addr>:<port>" (flushed: with --port 0 it is how a caller learns the port) on
+// stdout, or on stderr with --json, a status line on stderr every few seconds, and exits 0 after
+// ***shutdown*** (max steps, crash with --end-on-crash, SIGINT, SIGTERM); with --json the end-of-run
+// counters are then one JSON document on stdout.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "cli/json_output.hpp"
 #include "cpsdrive/sim/conditions.hpp"
 #include "cpsdrive/sim/track.hpp"
 #include "scr/scr_server.hpp"
@@ -35,57 +38,33 @@ void print_status(const host::scr_server& server, const char* what, double steps
             << s.restarts << "\n";
 }
 
-int run_scr_server(std::span<const std::string_view> args) {
-  arg_parser p("cpsdrive scr-server",
-               "Serve the cpsdrive world over TORCS' scr_server UDP protocol (SCR championship clients,\n"
-               "gym_torcs' snakeoil). See docs/sim-scr-protocol.md, section \"UDP server\".");
-  p.add_option("port", "N", "UDP port; 0 = any free port (printed on stdout)", "3001");
-  p.add_option("bind", "ADDR", "local address to bind", "0.0.0.0");
-  p.add_option("track", "NAME", "built-in track", "oval");
-  p.add_option("seed", "N", "world seed (traffic, leader profile, random conditions)", "0");
-  p.add_option("weather", "W", "clear, rain, fog or random (per race, from the seed)", "clear");
-  p.add_option("delay", "STEPS", "actuation delay in 20 ms ticks, 0..50", "0");
-  p.add_option("cut-ins", "PER_MIN", "sudden lane changes per traffic car per minute", "0.5");
-  p.add_option("max-steps", "N", "send ***shutdown*** and exit after N ticks in total; 0 = never", "0");
-  p.add_option("timeout-ms", "MS", "wait for a control reply per tick, then reuse the last one", "10");
-  p.add_option("gearbox", "MODE", "manual (the client's gear, as TORCS) or auto (simulator shifts)",
-               "manual");
-  p.add_option("restart-seed", "MODE", "world seed after (meta 1): same or next (seed + 1)", "same");
-  p.add_flag("end-on-crash", "send ***shutdown*** and exit when the car collides or leaves the road");
-  p.add_flag("realtime", "pace ticks to 20 ms of wall time");
-  p.add_flag("quiet", "no status lines on stderr");
-  p.parse(args);
-  if (p.help_requested()) {
-    std::cout << p.help_text();
-    return exit_ok;
-  }
+struct scr_server_cli {
+  host::scr_server_options server;  // its defaults are the options' defaults
+  int port = 3001;
+  std::string weather = "clear";
+  int delay = 0;
+  double cut_ins = 0.5;
+  int timeout_ms = 10;
+  std::string gearbox = "manual";
+  std::string restart_seed = "same";
+  bool quiet = false;
+  bool json = false;
+};
 
-  host::scr_server_options o;
-  o.port = static_cast<std::uint16_t>(p.integer("port", 0, 65535));
-  o.bind_address = p.value("bind");
-  o.track = p.choice("track", sim::builtin_track_names());
-  o.seed = p.unsigned_integer("seed");
-  const std::vector<std::string> skies{"clear", "rain", "fog", "random"};
-  const std::string sky = p.choice("weather", skies);
-  o.conditions.random_weather = sky == "random";
-  if (sky != "random") o.conditions.fixed_weather = *sim::parse_weather(sky);
-  o.conditions.actuation_delay_steps =
-      static_cast<int>(p.integer("delay", 0, sim::max_actuation_delay_steps));
-  o.conditions.sudden_lane_change_per_min = p.real("cut-ins", 0.0, 60.0);
-  o.max_steps = p.unsigned_integer("max-steps");
-  o.answer_timeout = std::chrono::milliseconds(p.integer("timeout-ms", 0, 60000));
-  const std::vector<std::string> gearboxes{"manual", "auto"};
-  o.gearbox = p.choice("gearbox", gearboxes) == "auto" ? sim::scr::scr_gearbox::automatic
-                                                       : sim::scr::scr_gearbox::manual;
-  const std::vector<std::string> seeds{"same", "next"};
-  o.on_restart =
-      p.choice("restart-seed", seeds) == "next" ? host::restart_seed::next : host::restart_seed::same;
-  o.end_on_crash = p.flag("end-on-crash");
-  o.realtime = p.flag("realtime");
-  const bool quiet = p.flag("quiet");
+int run_scr_server(scr_server_cli& c) {
+  host::scr_server_options& o = c.server;
+  o.port = static_cast<std::uint16_t>(c.port);
+  o.conditions.random_weather = c.weather == "random";
+  if (c.weather != "random") o.conditions.fixed_weather = *sim::parse_weather(c.weather);
+  o.conditions.actuation_delay_steps = c.delay;
+  o.conditions.sudden_lane_change_per_min = c.cut_ins;
+  o.answer_timeout = std::chrono::milliseconds(c.timeout_ms);
+  o.gearbox = c.gearbox == "auto" ? sim::scr::scr_gearbox::automatic : sim::scr::scr_gearbox::manual;
+  o.on_restart = c.restart_seed == "next" ? host::restart_seed::next : host::restart_seed::same;
 
   host::scr_server server(o);
-  std::cout << "listening on " << server.bound_address() << ":" << server.port() << std::endl;
+  (c.json ? std::cerr : std::cout) << "listening on " << server.bound_address() << ":" << server.port()
+                                   << std::endl;
 
   running_server.store(&server);
   std::signal(SIGINT, on_stop_signal);
@@ -96,7 +75,7 @@ int run_scr_server(std::span<const std::string_view> args) {
   auto last_print = started;
   std::uint64_t last_steps = 0;
   while (server.step() != host::step_outcome::finished) {
-    if (quiet) continue;
+    if (c.quiet) continue;
     const auto now = clock::now();
     if (now - last_print >= status_period) {
       const std::uint64_t steps = server.stats().steps;
@@ -110,15 +89,91 @@ int run_scr_server(std::span<const std::string_view> args) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   running_server.store(nullptr);
-  if (!quiet) {
-    const double s = std::chrono::duration<double>(clock::now() - started).count();
-    print_status(server, "shut down", static_cast<double>(server.stats().steps) / std::max(s, 1e-9));
+  const double wall_s = std::max(std::chrono::duration<double>(clock::now() - started).count(), 1e-9);
+  const host::scr_server_stats s = server.stats();
+  if (!c.quiet) print_status(server, "shut down", static_cast<double>(s.steps) / wall_s);
+  if (c.json) {
+    print_json({{"command", "scr-server"},
+                {"bind_address", server.bound_address()},
+                {"port", server.port()},
+                {"track", o.track},
+                {"seed", o.seed},
+                {"steps", s.steps},
+                {"episode_steps", s.episode_steps},
+                {"timeouts", s.timeouts},
+                {"ignored_datagrams", s.garbage},
+                {"identifications", s.identifications},
+                {"restarts", s.restarts},
+                {"controls_received", s.controls_received},
+                {"wall_seconds", wall_s},
+                {"steps_per_second", static_cast<double>(s.steps) / wall_s}});
   }
   return exit_ok;
 }
 
+command_runner setup_scr_server(CLI::App& app) {
+  auto c = std::make_shared<scr_server_cli>();
+  host::scr_server_options& o = c->server;
+  c->port = o.port;
+  app.footer(
+      "Serves the cpsdrive world over TORCS' scr_server UDP protocol (SCR championship clients,\n"
+      "gym_torcs' snakeoil). See docs/sim-scr-protocol.md, section \"UDP server\".");
+  app.add_option("--port", c->port, "UDP port; 0 = any free port (printed)")
+      ->type_name("N")
+      ->check(integer_in(0, 65535))
+      ->capture_default_str();
+  app.add_option("--bind", o.bind_address, "local address to bind")
+      ->type_name("ADDR")
+      ->check(not_empty())
+      ->capture_default_str();
+  app.add_option("--track", o.track, "built-in track")
+      ->type_name("NAME")
+      ->check(one_of(sim::builtin_track_names()))
+      ->capture_default_str();
+  app.add_option("--seed", o.seed, "world seed (traffic, leader profile, random conditions)")
+      ->type_name("N")
+      ->check(whole_number())
+      ->capture_default_str();
+  app.add_option("--weather", c->weather, "sky; random = per race, from the seed")
+      ->type_name("W")
+      ->check(one_of({"clear", "rain", "fog", "random"}))
+      ->capture_default_str();
+  app.add_option("--delay", c->delay, "actuation delay in 20 ms ticks")
+      ->type_name("STEPS")
+      ->check(integer_in(0, sim::max_actuation_delay_steps))
+      ->capture_default_str();
+  app.add_option("--cut-ins", c->cut_ins, "sudden lane changes per traffic car per minute")
+      ->type_name("PER_MIN")
+      ->check(real_in(0.0, 60.0))
+      ->capture_default_str();
+  app.add_option("--max-steps", o.max_steps, "send ***shutdown*** and exit after N ticks in total; 0 = never")
+      ->type_name("N")
+      ->check(whole_number())
+      ->capture_default_str();
+  app.add_option("--timeout-ms", c->timeout_ms, "wait for a control reply per tick, then reuse the last one")
+      ->type_name("MS")
+      ->check(integer_in(0, 60000))
+      ->capture_default_str();
+  app.add_option("--gearbox", c->gearbox, "manual (the client's gear, as TORCS) or auto (simulator shifts)")
+      ->type_name("MODE")
+      ->check(one_of({"manual", "auto"}))
+      ->capture_default_str();
+  app.add_option("--restart-seed", c->restart_seed, "world seed after (meta 1): same or next (seed + 1)")
+      ->type_name("MODE")
+      ->check(one_of({"same", "next"}))
+      ->capture_default_str();
+  app.add_flag("--end-on-crash", o.end_on_crash,
+               "send ***shutdown*** and exit when the car collides or leaves the road");
+  app.add_flag("--realtime", o.realtime, "pace ticks to 20 ms of wall time");
+  app.add_flag("--quiet", c->quiet, "no status lines on stderr");
+  app.add_flag("--json", c->json,
+               "print the end-of-run counters as one JSON document on stdout (the listening line goes to "
+               "stderr)");
+  return [c] { return run_scr_server(*c); };
+}
+
 const command_registration registration{
-    {"scr-server", "serve the simulator over TORCS' scr_server UDP protocol", run_scr_server}};
+    {"scr-server", "serve the simulator over TORCS' scr_server UDP protocol", setup_scr_server}};
 
 }  // namespace
 }  // namespace cpsdrive::cli

@@ -49,10 +49,10 @@ else()
                  "non-sanitizer build only: ASan cannot run inside User-Mode Linux")
 endif()
 cpsdrive_add_expected_failure(can_replay_needs_a_log LABEL can
-  REGEX "option '--log' is required"
+  REGEX "--log is required"
   COMMAND $<TARGET_FILE:cpsdrive> can-replay)
 cpsdrive_add_expected_failure(can_dump_bad_count LABEL can
-  REGEX "option '--count': 'x' is not a non-negative integer"
+  REGEX "--count: value 'x' is not a non-negative integer"
   COMMAND $<TARGET_FILE:cpsdrive> can-dump --count x)
 cpsdrive_add_expected_failure(can_encode_unknown_signal LABEL can
   REGEX "SENSOR_EGO has no signal 'bogus'"

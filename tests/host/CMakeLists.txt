@@ -18,10 +18,10 @@ cpsdrive_add_program_test(scr_server_snakeoil_client LABEL sim
 
 # Command-line errors: exit non-zero (2) with a message naming the problem.
 cpsdrive_add_expected_failure(scr_server_port_not_a_number LABEL sim
-  REGEX "--port'?: 'abc' is not an integer"
+  REGEX "--port: value 'abc' is not an integer"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --port abc)
 cpsdrive_add_expected_failure(scr_server_port_out_of_range LABEL sim
-  REGEX "--port'?: 70000 is out of range 0\\.\\.65535"
+  REGEX "--port: value 70000 not in range \\[0, 65535\\]"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --port 70000)
 cpsdrive_add_expected_failure(scr_server_unknown_option LABEL sim
   REGEX "unknown option '--frobnicate'"
@@ -30,10 +30,10 @@ cpsdrive_add_expected_failure(cli_unknown_command LABEL sim
   REGEX "unknown command 'teleport'"
   COMMAND $<TARGET_FILE:cpsdrive> teleport)
 cpsdrive_add_expected_failure(scr_server_unknown_track LABEL sim
-  REGEX "--track'?: unknown value 'moon' \\(one of: oval, road\\)"
+  REGEX "--track: unknown value 'moon' \\(one of: oval, road\\)"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --track moon)
 cpsdrive_add_expected_failure(scr_server_missing_value LABEL sim
-  REGEX "'--seed' needs a value"
+  REGEX "--seed: needs a value"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --seed)
 cpsdrive_add_expected_failure(scr_server_bad_bind_address LABEL sim
   REGEX "invalid bind address '999\\.1\\.1\\.1'"
@@ -47,13 +47,13 @@ cpsdrive_add_expected_failure(render_rejects_bad_flag LABEL sim
   REGEX "unknown option '--bogus'"
   COMMAND $<TARGET_FILE:cpsdrive> render --bogus)
 cpsdrive_add_expected_failure(render_rejects_bad_size LABEL sim
-  REGEX "option '--size': expected WxH"
+  REGEX "--size: expected WxH"
   COMMAND $<TARGET_FILE:cpsdrive> render --size 640)
 cpsdrive_add_expected_failure(render_rejects_bad_weather LABEL sim
-  REGEX "option '--weather': unknown value 'snow' \\(one of: clear, rain, fog\\)"
+  REGEX "--weather: unknown value 'snow' \\(one of: clear, rain, fog\\)"
   COMMAND $<TARGET_FILE:cpsdrive> render --weather snow)
 cpsdrive_add_expected_failure(render_rejects_bad_mpp LABEL sim
-  REGEX "option '--mpp': 'x1' is not a number"
+  REGEX "--mpp: value 'x1' is not a number"
   COMMAND $<TARGET_FILE:cpsdrive> render --mpp x1)
 
 # `cpsdrive drive`: a demonstration log of 200 steps, then its CSV is checked by an independent reader.
@@ -64,8 +64,8 @@ cpsdrive_add_expected_failure(drive_rejects_unwritable_path LABEL sim
   REGEX "no-such-folder/x\\.csv': cannot create .*No such file or directory"
   COMMAND $<TARGET_FILE:cpsdrive> drive --steps 10 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/no-such-folder/x.csv)
 cpsdrive_add_expected_failure(drive_rejects_bad_delay LABEL sim
-  REGEX "option '--delay': 51 is out of range 0\\.\\.50"
+  REGEX "--delay: value 51 not in range \\[0, 50\\]"
   COMMAND $<TARGET_FILE:cpsdrive> drive --delay 51)
 cpsdrive_add_expected_failure(scr_server_unknown_weather LABEL sim
-  REGEX "option '--weather': unknown value 'snow' \\(one of: clear, rain, fog, random\\)"
+  REGEX "--weather: unknown value 'snow' \\(one of: clear, rain, fog, random\\)"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --weather snow)
