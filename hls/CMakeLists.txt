@@ -26,12 +26,12 @@ target_link_libraries(cpsdrive_golden INTERFACE cpsdrive_hls Eigen3::Eigen)
 
 # The Vitis-style C-simulation test bench: a plain main that returns 0 only on pass.
 add_executable(cpsdrive-hls-csim tb/ddqn_csim_tb.cpp)
-target_link_libraries(cpsdrive-hls-csim PRIVATE cpsdrive_hls_top cpsdrive_golden)
+target_link_libraries(cpsdrive-hls-csim PRIVATE cpsdrive_hls_top cpsdrive_golden CLI11::CLI11 nlohmann_json::nlohmann_json)
 cpsdrive_warnings(cpsdrive-hls-csim)
 
 # The analytic FPGA estimate of the default network, as a table.
 add_executable(cpsdrive-hls-estimate tools/fpga_estimate_main.cpp)
-target_link_libraries(cpsdrive-hls-estimate PRIVATE cpsdrive_hls)
+target_link_libraries(cpsdrive-hls-estimate PRIVATE cpsdrive_hls CLI11::CLI11 nlohmann_json::nlohmann_json)
 cpsdrive_warnings(cpsdrive-hls-estimate)
 
 if(CPSDRIVE_BUILD_BENCHMARKS)

@@ -5,17 +5,21 @@
 // short report with the worst mismatches and returns 0 only if every check passes, so
 // `csim_design` in Vitis HLS and CTest judge it the same way.
 //
-// Options: --states N (default 10000)  --seed S  --perturb-golden INDEX:DELTA (adds DELTA to
-// golden Q-value INDEX, to prove the comparison bites)  --dump FILE (every Q-value's raw bits
-// and the trained weight image, one hex word a line: a native build and an ap_fixed build
-// of the same kernel must write identical files)  --quiet
+// Options (--help lists them): --states N (default 10000)  --seed S  --perturb-golden INDEX:DELTA
+// (adds DELTA to golden Q-value INDEX, to prove the comparison bites)  --dump FILE (every
+// Q-value's raw bits and the trained weight image, one hex word a line: a native build and an
+// ap_fixed build of the same kernel must write identical files)  --quiet  --json (the figures
+// and checks as one JSON document on stdout; the human report then goes to stderr).
+// Exit codes: 0 every check passed, 1 a check failed, 2 bad command line.
+// Parsing (CLI11) and JSON (nlohmann) are header-only and test-bench-only: the kernel never sees
+// them, and Vitis' csim compiles this file as C++17.
+#include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -37,58 +41,94 @@ struct options {
   long perturb_index = -1;
   double perturb_delta = 0.0;
   bool quiet = false;
+  bool json = false;
   std::string dump_path;
 };
 
-[[noreturn]] void usage_error(const std::string& msg) {
-  std::fprintf(stderr, "cpsdrive-hls-csim: %s\n", msg.c_str());
-  std::fprintf(
-      stderr,
-      "usage: cpsdrive-hls-csim [--states N] [--seed S] [--perturb-golden INDEX:DELTA] [--dump FILE] "
-      "[--quiet]\n");
-  std::exit(2);
+constexpr const char* program = "cpsdrive-hls-csim";
+
+// A decimal whole number in [min, max] (CLI11 2.1 alone would read "0x10" as 16 and wrap "-5").
+CLI::Validator whole_number(std::uint64_t min, std::uint64_t max) {
+  const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  return CLI::Validator(
+      [min, max, range](std::string& text) -> std::string {
+        if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos)
+          return "value '" + text + "' is not a whole number";
+        const std::uint64_t v = std::stoull(text);
+        if (v < min || v > max) return "value " + text + " not in range " + range;
+        return {};
+      },
+      max == UINT64_MAX ? "" : range, "whole_number");
 }
 
-unsigned long parse_unsigned(const char* flag, const char* text) {
+// An unknown option or a stray argument, named (CLI11's own message lists them in reverse order).
+std::string extras_message(const std::vector<std::string>& extras) {
+  const std::string& first = extras.front();
+  if (first.size() > 1 && first[0] == '-') return "unknown option '" + first.substr(0, first.find('=')) + "'";
+  return "unexpected argument '" + first + "'";
+}
+
+// "INDEX:DELTA" -> index >= 0 and a finite delta, or false.
+bool parse_perturbation(const std::string& text, long& index, double& delta) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos || colon == 0 || colon > 9) return false;
+  const std::string head = text.substr(0, colon), tail = text.substr(colon + 1);
+  if (head.find_first_not_of("0123456789") != std::string::npos || tail.empty()) return false;
   char* end = nullptr;
-  errno = 0;
-  const unsigned long v = std::strtoul(text, &end, 10);
-  // strtoul accepts "-5" (and wraps it); only plain digits are a whole number here.
-  if (text[0] < '0' || text[0] > '9' || *end != '\0' || errno == ERANGE) {
-    usage_error(std::string(flag) + " expects a whole number, got '" + text + "'");
-  }
-  return v;
+  delta = std::strtod(tail.c_str(), &end);
+  if (*end != '\0' || !std::isfinite(delta)) return false;
+  index = std::stol(head);
+  return true;
 }
 
+// Parses the command line; exits 0 after --help, 2 with a message naming the option on a bad one.
 options parse(int argc, char** argv) {
   options o;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto value = [&]() -> const char* {
-      if (k + 1 >= argc) usage_error(a + " needs a value");
-      return argv[++k];
-    };
-    if (a == "--states") {
-      o.n_states = static_cast<unsigned>(parse_unsigned("--states", value()));
-      if (o.n_states == 0) usage_error("--states must be at least 1");
-    } else if (a == "--seed") {
-      o.seed = parse_unsigned("--seed", value());
-    } else if (a == "--perturb-golden") {
-      const std::string v = value();
-      const auto colon = v.find(':');
-      if (colon == std::string::npos) usage_error("--perturb-golden expects INDEX:DELTA, got '" + v + "'");
-      o.perturb_index = static_cast<long>(parse_unsigned("--perturb-golden", v.substr(0, colon).c_str()));
-      char* end = nullptr;
-      o.perturb_delta = std::strtod(v.c_str() + colon + 1, &end);
-      if (*end != '\0') usage_error("--perturb-golden DELTA is not a number in '" + v + "'");
-    } else if (a == "--dump") {
-      o.dump_path = value();
-    } else if (a == "--quiet") {
-      o.quiet = true;
-    } else {
-      usage_error("unknown option '" + a + "'");
-    }
+  std::string perturb;
+  CLI::App app{
+      "C-simulation test bench of the DDQN accelerator: drives ddqn_top() as the firmware will "
+      "and compares every result with the float golden model.",
+      program};
+  app.footer("Exit codes: 0 every check passed, 1 a check failed, 2 bad command line.");
+  app.add_option("--states", o.n_states, "random states of the forward-pass comparison")
+      ->type_name("N")
+      ->check(whole_number(1, 100000000))
+      ->capture_default_str();
+  app.add_option("--seed", o.seed, "weights and states seed")
+      ->type_name("S")
+      ->check(whole_number(0, UINT64_MAX))
+      ->capture_default_str();
+  app.add_option("--perturb-golden", perturb,
+                 "add DELTA to golden Q-value INDEX (proves the comparison bites)")
+      ->type_name("INDEX:DELTA")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            long i = 0;
+            double d = 0.0;
+            return parse_perturbation(text, i, d) ? "" : "expected INDEX:DELTA, got '" + text + "'";
+          },
+          "", "perturbation"));
+  app.add_option("--dump", o.dump_path,
+                 "write every Q-value's raw bits and the trained image, one hex word a line")
+      ->type_name("FILE");
+  app.add_flag("--quiet", o.quiet, "print only failed checks");
+  app.add_flag("--json", o.json, "figures and checks as one JSON document on stdout (report on stderr)");
+  for (CLI::Option* opt : app.get_options()) opt->multi_option_policy(CLI::MultiOptionPolicy::Throw);
+  app.allow_extras();  // reported by extras_message
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    std::exit(app.exit(e));
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: %s (see %s --help)\n", program, e.what(), program);
+    std::exit(2);
   }
+  if (!app.remaining().empty()) {
+    std::fprintf(stderr, "%s: %s (see %s --help)\n", program, extras_message(app.remaining()).c_str(),
+                 program);
+    std::exit(2);
+  }
+  if (!perturb.empty()) parse_perturbation(perturb, o.perturb_index, o.perturb_delta);
   return o;
 }
 
@@ -111,12 +151,17 @@ struct accelerator {
   }
 };
 
+// The human report goes to `text` (stdout, or stderr under --json); every check is also kept for
+// the JSON document.
 struct check_log {
   int failures = 0;
   bool quiet = false;
+  std::FILE* text = stdout;
+  nlohmann::json checks = nlohmann::json::array();
   void check(bool ok, const char* what, const std::string& detail) {
     if (!ok) ++failures;
-    if (!ok || !quiet) std::printf("  [%s] %-44s %s\n", ok ? "PASS" : "FAIL", what, detail.c_str());
+    if (!ok || !quiet) std::fprintf(text, "  [%s] %-44s %s\n", ok ? "PASS" : "FAIL", what, detail.c_str());
+    checks.push_back({{"name", what}, {"pass", ok}, {"detail", detail}});
   }
 };
 
@@ -138,9 +183,11 @@ void random_state(golden::splitmix64& rng, ddqn_in_t out[DDQN_N_IN], golden_net:
 
 int main(int argc, char** argv) {
   const options opt = parse(argc, argv);
-  check_log log{0, opt.quiet};
-  std::printf("cpsdrive DDQN accelerator C-simulation (network %u-%u-%u-%u, seed %llu)\n", C::dims[0],
-              C::dims[1], C::dims[2], C::dims[3], static_cast<unsigned long long>(opt.seed));
+  check_log log;
+  log.quiet = opt.quiet;
+  log.text = opt.json ? stderr : stdout;
+  std::fprintf(log.text, "cpsdrive DDQN accelerator C-simulation (network %u-%u-%u-%u, seed %llu)\n",
+               C::dims[0], C::dims[1], C::dims[2], C::dims[3], static_cast<unsigned long long>(opt.seed));
 
   // 1. Load a weight image the way the firmware does.
   hls::ddqn_core<C> host{};
@@ -180,8 +227,8 @@ int main(int argc, char** argv) {
   const double agreement = static_cast<double>(agree) / opt.n_states;
   log.check(max_err <= bound, "forward: max |Q - Q_float|",
             fmt("%.6f (bound %.4f, worst state %.0f)", max_err, bound, worst_state));
-  std::printf("         mean |Q - Q_float| %.6f over %u states x %u actions\n",
-              sum_err / (opt.n_states * DDQN_N_ACTIONS), opt.n_states, DDQN_N_ACTIONS);
+  std::fprintf(log.text, "         mean |Q - Q_float| %.6f over %u states x %u actions\n",
+               sum_err / (opt.n_states * DDQN_N_ACTIONS), opt.n_states, DDQN_N_ACTIONS);
   log.check(agreement >= 0.99, "forward: argmax agreement", fmt("%.4f%% (need >= 99%%)", 100.0 * agreement));
 
   // 3. One training step and a soft update on a random batch, against the golden model.
@@ -273,7 +320,8 @@ int main(int argc, char** argv) {
 
   // 5. The analytic FPGA estimate of this configuration.
   using E = hls::fpga_estimate<C>;
-  std::printf(
+  std::fprintf(
+      log.text,
       "  analytic estimate at %.0f MHz (not a synthesis report): inference %u cycles = %.3f us; "
       "train step (batch 32) %u cycles = %.1f us; DSP %u (inference %u); BRAM18 %u; LUTRAM %u kbit\n",
       hls::fpga_target::clock_mhz, E::inference_cycles(), E::cycles_to_us(E::inference_cycles()),
@@ -293,6 +341,41 @@ int main(int argc, char** argv) {
                  : "cannot write " + opt.dump_path);
   }
 
-  std::printf("%s: %d check(s) failed\n", log.failures == 0 ? "PASS" : "FAIL", log.failures);
+  std::fprintf(log.text, "%s: %d check(s) failed\n", log.failures == 0 ? "PASS" : "FAIL", log.failures);
+  if (opt.json) {
+    const nlohmann::json doc = {{"tool", program},
+                                {"network", {C::dims[0], C::dims[1], C::dims[2], C::dims[3]}},
+                                {"seed", opt.seed},
+                                {"states", opt.n_states},
+                                {"actions", DDQN_N_ACTIONS},
+                                {"forward",
+                                 {{"max_abs_q_error", max_err},
+                                  {"q_error_bound", bound},
+                                  {"worst_state", worst_state},
+                                  {"mean_abs_q_error", sum_err / (opt.n_states * DDQN_N_ACTIONS)},
+                                  {"argmax_agreement", agreement}}},
+                                {"train",
+                                 {{"batch", batch},
+                                  {"transitions_used", acc.used},
+                                  {"loss", acc.loss.to_double()},
+                                  {"float_loss", ref_loss},
+                                  {"relative_update_error", rel_update_err},
+                                  {"worst_weight_error", max_w_err},
+                                  {"after_train_max_abs_q_error", max_after}}},
+                                {"estimate",
+                                 {{"clock_mhz", hls::fpga_target::clock_mhz},
+                                  {"inference_cycles", E::inference_cycles()},
+                                  {"inference_us", E::cycles_to_us(E::inference_cycles())},
+                                  {"train_step_batch32_cycles", E::train_step_cycles(32)},
+                                  {"train_step_batch32_us", E::cycles_to_us(E::train_step_cycles(32))},
+                                  {"dsp", E::total_dsp()},
+                                  {"dsp_inference", E::forward_dsp()},
+                                  {"bram18", E::total_bram18()},
+                                  {"lutram_bits", E::lutram_bits()}}},
+                                {"checks", log.checks},
+                                {"failed_checks", log.failures},
+                                {"pass", log.failures == 0}};
+    std::printf("%s\n", doc.dump(2).c_str());
+  }
   return log.failures == 0 ? 0 : 1;
 }

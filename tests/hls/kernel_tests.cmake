@@ -13,5 +13,5 @@ cpsdrive_add_expected_failure(csim_testbench_rejects_bad_flag LABEL hls
   REGEX "unknown option '--bogus'"
   COMMAND $<TARGET_FILE:cpsdrive-hls-csim> --bogus)
 cpsdrive_add_expected_failure(csim_testbench_rejects_negative_count LABEL hls
-  REGEX "--states expects a whole number, got '-5'"
+  REGEX "--states: value '-5' is not a whole number"
   COMMAND $<TARGET_FILE:cpsdrive-hls-csim> --states -5)
