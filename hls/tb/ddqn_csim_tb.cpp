@@ -251,6 +251,9 @@ int main(int argc, char** argv) {
   log.check(acc.status == hls::DDQN_ST_OK && acc.used == batch, "train: status and transitions used",
             fmt("status %.0f, used %.0f of %.0f", acc.status, acc.used, batch));
   const float ref_loss = ref.train_step(fb, fh).loss;
+  // Kept for the JSON document: the operations that follow overwrite acc.used and acc.loss.
+  const std::uint32_t train_used = acc.used;
+  const double train_loss = acc.loss.to_double();
   log.check(std::fabs(acc.loss.to_double() - ref_loss) <= 1e-3 * std::max(1.0, static_cast<double>(ref_loss)),
             "train: mean TD loss", fmt("%.6f vs float %.6f", acc.loss.to_double(), ref_loss));
   acc.run(hls::DDQN_OP_SOFT_UPDATE, 0, 0, 0, 0, phi);
@@ -356,8 +359,8 @@ int main(int argc, char** argv) {
                                   {"argmax_agreement", agreement}}},
                                 {"train",
                                  {{"batch", batch},
-                                  {"transitions_used", acc.used},
-                                  {"loss", acc.loss.to_double()},
+                                  {"transitions_used", train_used},
+                                  {"loss", train_loss},
                                   {"float_loss", ref_loss},
                                   {"relative_update_error", rel_update_err},
                                   {"worst_weight_error", max_w_err},

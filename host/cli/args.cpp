@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace cpsdrive::cli {
@@ -53,7 +54,7 @@ CLI::Validator whole_number() {
 
 CLI::Validator real_in(double min, double max) {
   std::ostringstream r;
-  r << "[" << min << ", " << max << "]";
+  r << std::setprecision(12) << "[" << min << ", " << max << "]";  // 1e6 as 1000000
   const std::string range = r.str();
   return CLI::Validator(
       [min, max, range](std::string& text) -> std::string {

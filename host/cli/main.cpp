@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
       return exit_ok;
     }
     if (runners.count(args[1]) != 0 && args.size() == 2) {
-      std::cout << app.get_subcommand(args[1])->help();
+      std::cout << app.get_subcommand(args[1])->help("cpsdrive");
       return exit_ok;
     }
     std::cerr << "cpsdrive help: expected at most one known command, got '" << args[1]

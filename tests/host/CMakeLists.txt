@@ -69,3 +69,6 @@ cpsdrive_add_expected_failure(drive_rejects_bad_delay LABEL sim
 cpsdrive_add_expected_failure(scr_server_unknown_weather LABEL sim
   REGEX "--weather: unknown value 'snow' \\(one of: clear, rain, fog, random\\)"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --weather snow)
+
+# The CLI as programs: --help, exit codes, messages, --json (tests/host/cli/).
+add_subdirectory(cli)

@@ -1,0 +1,11 @@
+# The command lines of `cpsdrive` and the hls tools, run as programs (label cli): --help, exit codes
+# and messages of bad command lines, and the --json documents.
+cpsdrive_add_catch_test(cli_tests LABEL cli
+  SOURCES test_cli_usage.cpp test_cli_json.cpp run_program.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE
+  CPSDRIVE_EXE="$<TARGET_FILE:cpsdrive>"
+  HLS_CSIM_EXE="$<TARGET_FILE:cpsdrive-hls-csim>"
+  HLS_ESTIMATE_EXE="$<TARGET_FILE:cpsdrive-hls-estimate>")
+# The test runs the programs: build them first when only cli_tests is asked for.
+add_dependencies(cli_tests cpsdrive cpsdrive-hls-csim cpsdrive-hls-estimate)
