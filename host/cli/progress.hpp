@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <iostream>
 #include <string>
@@ -28,7 +29,7 @@ class progress_line {
     const double eta = rate > 0.0 ? static_cast<double>(total - done) / rate : 0.0;
     std::cerr << what_ << " " << done << "/" << total << " " << unit_ << " ("
               << (total > 0 ? 100 * done / total : 100) << "%), " << static_cast<std::int64_t>(rate)
-              << "/s, ETA " << static_cast<std::int64_t>(eta * 10.0) / 10.0 << " s" << std::endl;
+              << "/s, ETA " << std::round(eta * 10.0) / 10.0 << " s" << std::endl;
   }
 
  private:
