@@ -9,3 +9,7 @@ target_compile_definitions(cli_tests PRIVATE
   HLS_ESTIMATE_EXE="$<TARGET_FILE:cpsdrive-hls-estimate>")
 # The test runs the programs: build them first when only cli_tests is asked for.
 add_dependencies(cli_tests cpsdrive cpsdrive-hls-csim cpsdrive-hls-estimate)
+
+# `cpsdrive scr-server --json` driven by a plain UDP client: the counters at shutdown as JSON.
+cpsdrive_add_program_test(scr_server_json LABEL cli
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scr_server_json.py $<TARGET_FILE:cpsdrive>)
