@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
       "`cpsdrive <command> --help` describes a command's options.\n"
       "Exit codes: 0 ok, 1 the command failed, 2 bad command line.");
   app.get_formatter()->column_width(36);
+  app.allow_extras();  // `cpsdrive --bogus`: reported by extras_message below
   std::map<std::string, command_runner, std::less<>> runners;
   for (const command& c : registered_commands()) {
     CLI::App* sub = app.add_subcommand(std::string(c.name), std::string(c.summary));
@@ -111,6 +112,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << program << ": " << parse_error_message(e) << "\n";
+    return exit_usage;
+  }
+  if (!app.remaining().empty()) {
+    std::cerr << program << ": " << extras_message(app.remaining(), program) << "\n";
     return exit_usage;
   }
   const std::vector<CLI::App*> chosen = app.get_subcommands();

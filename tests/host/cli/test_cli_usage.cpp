@@ -128,6 +128,8 @@ TEST_CASE("bad command lines exit 2 with the option and the value named on stder
       {{"can-encode", "speed=3"}, "cpsdrive can-encode: --message is required"},
       // unknown commands
       {{"teleport"}, "cpsdrive: unknown command 'teleport'"},
+      {{"--bogus"}, "cpsdrive: unknown option '--bogus' (see cpsdrive --help)"},
+      {{"--bogus", "drive"}, "cpsdrive: unknown option '--bogus'"},
       {{"help", "teleport"}, "cpsdrive help: expected at most one known command, got 'teleport'"},
   };
   for (const bad_line& c : cases) {
