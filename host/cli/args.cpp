@@ -1,5 +1,6 @@
 #include "cli/args.hpp"
 
+#include <CLI/CLI.hpp>
 #include <charconv>
 #include <cmath>
 #include <iomanip>
@@ -19,8 +20,6 @@ bool parse_whole(const std::string& text, T& out) {
   return !text.empty() && ec == std::errc{} && end == text.data() + text.size();
 }
 
-}  // namespace
-
 CLI::Validator integer_in(std::int64_t min, std::int64_t max) {
   const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
   return CLI::Validator(
@@ -39,7 +38,7 @@ CLI::Validator integer_in(std::int64_t min, std::int64_t max) {
       range, "integer_in");
 }
 
-CLI::Validator whole_number() {
+CLI::Validator whole_number_check() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         std::uint64_t v = 0;
@@ -67,7 +66,7 @@ CLI::Validator real_in(double min, double max) {
       range, "real_in");
 }
 
-CLI::Validator one_of(std::vector<std::string> allowed) {
+CLI::Validator one_of(const std::vector<std::string>& allowed) {
   std::string list;
   for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
   return CLI::Validator(
@@ -84,6 +83,69 @@ CLI::Validator not_empty() {
   return CLI::Validator(
       [](std::string& text) -> std::string { return text.empty() ? "the value must not be empty" : ""; }, "",
       "not_empty");
+}
+
+}  // namespace
+
+void option_set::footer(const std::string& text) {
+  app_.footer(text);
+}
+
+void option_set::integer(const std::string& name, int& value, std::int64_t min, std::int64_t max,
+                         const std::string& type, const std::string& help) {
+  app_.add_option(name, value, help)->type_name(type)->check(integer_in(min, max))->capture_default_str();
+}
+
+void option_set::integer(const std::string& name, std::size_t& value, std::int64_t min, std::int64_t max,
+                         const std::string& type, const std::string& help) {
+  app_.add_option(name, value, help)->type_name(type)->check(integer_in(min, max))->capture_default_str();
+}
+
+void option_set::whole_number(const std::string& name, std::uint64_t& value, const std::string& type,
+                              const std::string& help) {
+  app_.add_option(name, value, help)->type_name(type)->check(whole_number_check())->capture_default_str();
+}
+
+void option_set::real(const std::string& name, double& value, double min, double max, const std::string& type,
+                      const std::string& help) {
+  app_.add_option(name, value, help)->type_name(type)->check(real_in(min, max))->capture_default_str();
+}
+
+void option_set::choice(const std::string& name, std::string& value, const std::vector<std::string>& allowed,
+                        const std::string& type, const std::string& help, bool required) {
+  CLI::Option* o = app_.add_option(name, value, help)->type_name(type)->check(one_of(allowed));
+  if (required) {
+    o->required();
+  } else {
+    o->capture_default_str();
+  }
+}
+
+void option_set::text(const std::string& name, std::string& value, const std::string& type,
+                      const std::string& help, bool required) {
+  CLI::Option* o = app_.add_option(name, value, help)->type_name(type)->check(not_empty());
+  if (required) {
+    o->required();
+  } else if (!value.empty()) {
+    o->capture_default_str();
+  }
+}
+
+void option_set::checked_text(const std::string& name, std::string& value, const std::string& type,
+                              const std::string& help, text_check check) {
+  app_.add_option(name, value, help)
+      ->type_name(type)
+      ->check(CLI::Validator([check](std::string& text) { return check(text); }, "", name))
+      ->capture_default_str();
+}
+
+void option_set::flag(const std::string& name, bool& value, const std::string& help) {
+  app_.add_flag(name, value, help);
+}
+
+void option_set::positionals(const std::string& name, std::vector<std::string>& values,
+                             const std::string& type, const std::string& help) {
+  app_.add_option(name, values, help)->type_name(type);
 }
 
 }  // namespace cpsdrive::cli

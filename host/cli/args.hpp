@@ -1,15 +1,24 @@
-// cpsdrive::cli option checks shared by the subcommands, on CLI11. Every option of every subcommand is
-// typed and checked by one of these validators, so a bad value fails the same way everywhere: CLI11
-// prefixes the option's name ("--steps: value 0 not in range [1, 10000000]") and main() turns the
-// error into exit code 2. The validators check the text strictly before CLI11 converts it (CLI11 2.1
-// would accept "0x10" as 16 and wrap "-5" into a huge unsigned value).
+// cpsdrive::cli options of the subcommands, on CLI11. A subcommand declares each option through
+// option_set, typed and checked, so a bad value fails the same way everywhere: CLI11 prefixes the
+// option's name ("--steps: value 0 not in range [1, 10000000]") and main() turns the error into exit
+// code 2. The checks read the text strictly before CLI11 converts it (CLI11 2.1 alone would accept
+// "0x10" as 16 and wrap "-5" into a huge unsigned value). --help shows every option's type, range or
+// choices and default.
+//
+// Only args.cpp and main.cpp include CLI11: each inclusion costs about 10 s of -O3 compile time (its
+// global validator objects), so the command files see CLI::App as a declared name only.
 #pragma once
 
-#include <CLI/CLI.hpp>
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+}
 
 namespace cpsdrive::cli {
 
@@ -24,15 +33,47 @@ class usage_error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A decimal integer in [min, max]; the help shows the range as "[min, max]".
-CLI::Validator integer_in(std::int64_t min, std::int64_t max);
-// A decimal integer >= 0 that fits 64 bits (seeds, counts where 0 means "no limit").
-CLI::Validator whole_number();
-// A finite decimal number in [min, max] (no nan, no inf).
-CLI::Validator real_in(double min, double max);
-// One of `allowed`, spelled exactly; the help lists them.
-CLI::Validator one_of(std::vector<std::string> allowed);
-// Any text but the empty string (paths, interface names).
-CLI::Validator not_empty();
+// Returns "" when `text` is acceptable, else what is wrong with it (CLI11 prefixes the option).
+using text_check = std::function<std::string(const std::string& text)>;
+
+// The options of one subcommand. `name` is the long form with its dashes ("--steps"), `type` the
+// placeholder shown in --help ("N"); the value bound holds the default, shown in --help, and
+// receives what the user gave. Each option may be given once.
+class option_set {
+ public:
+  explicit option_set(CLI::App& app) : app_(app) {}
+
+  // Shown under the options in --help: what the command does, where its doc is.
+  void footer(const std::string& text);
+
+  // A decimal integer in [min, max].
+  void integer(const std::string& name, int& value, std::int64_t min, std::int64_t max,
+               const std::string& type, const std::string& help);
+  void integer(const std::string& name, std::size_t& value, std::int64_t min, std::int64_t max,
+               const std::string& type, const std::string& help);
+  // A decimal integer >= 0 that fits 64 bits (seeds; counts where 0 means "no limit").
+  void whole_number(const std::string& name, std::uint64_t& value, const std::string& type,
+                    const std::string& help);
+  // A finite decimal number in [min, max] (no nan, no inf).
+  void real(const std::string& name, double& value, double min, double max, const std::string& type,
+            const std::string& help);
+  // One of `allowed`, spelled exactly; --help lists them. `required`: the option must be given.
+  void choice(const std::string& name, std::string& value, const std::vector<std::string>& allowed,
+              const std::string& type, const std::string& help, bool required = false);
+  // Any text but the empty string (paths, interface names); `required`: the option must be given.
+  void text(const std::string& name, std::string& value, const std::string& type, const std::string& help,
+            bool required = false);
+  // Text that `check` accepts (e.g. a frame size "800x600").
+  void checked_text(const std::string& name, std::string& value, const std::string& type,
+                    const std::string& help, text_check check);
+  // A flag: false unless given.
+  void flag(const std::string& name, bool& value, const std::string& help);
+  // Positional arguments (e.g. can-encode's "signal=value" pairs), any number of them.
+  void positionals(const std::string& name, std::vector<std::string>& values, const std::string& type,
+                   const std::string& help);
+
+ private:
+  CLI::App& app_;
+};
 
 }  // namespace cpsdrive::cli

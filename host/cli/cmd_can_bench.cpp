@@ -276,43 +276,25 @@ int run_can_bench(const bench_options& opt) {
 
 command_runner setup_can_bench(CLI::App& app) {
   auto o = std::make_shared<bench_options>();
-  app.footer(
+  option_set opts(app);
+  opts.footer(
       "Measures the CAN stack on a SocketCAN interface (raw vs project round trips, lossless throughput,\n"
       "control-step bus load). Run it inside UML on vcan. Exit 1 on loss, E2E errors or a p50 overhead\n"
       "above --max-overhead. See docs/can-bench.md.");
-  app.add_option("--interface", o->interface, "SocketCAN interface")
-      ->type_name("IFACE")
-      ->check(not_empty())
-      ->capture_default_str();
-  app.add_option("--round-trips", o->round_trips, "recorded round trips per kind (raw and project)")
-      ->type_name("N")
-      ->check(integer_in(1, 10'000'000))
-      ->capture_default_str();
-  app.add_option("--warmup", o->warmup, "unrecorded round trips per kind, spread over the blocks")
-      ->type_name("N")
-      ->check(integer_in(0, 10'000'000))
-      ->capture_default_str();
-  app.add_option("--blocks", o->blocks, "alternating raw/project blocks per kind (noise hits both alike)")
-      ->type_name("B")
-      ->check(integer_in(1, 1000))
-      ->capture_default_str();
-  app.add_option("--frames", o->frames, "frames of the throughput run")
-      ->type_name("M")
-      ->check(integer_in(1, 100'000'000))
-      ->capture_default_str();
-  app.add_option("--rcvbuf", o->rcvbuf, "SO_RCVBUF of the throughput receiver (1 MiB loses frames in UML)")
-      ->type_name("BYTES")
-      ->check(integer_in(0, 1 << 30))
-      ->capture_default_str();
-  app.add_option("--max-overhead", o->max_overhead,
-                 "fail when the project's p50 exceeds raw p50 by more than PCT %")
-      ->type_name("PCT")
-      ->check(real_in(0.0, 1e9))
-      ->capture_default_str();
-  app.add_flag("--json", o->json, "print all figures as one JSON document on stdout instead of the table");
-  app.add_option("--json-file", o->json_file, "also write all figures as JSON to FILE (atomically)")
-      ->type_name("FILE")
-      ->check(not_empty());
+  opts.text("--interface", o->interface, "IFACE", "SocketCAN interface");
+  opts.integer("--round-trips", o->round_trips, 1, 10'000'000, "N",
+               "recorded round trips per kind (raw and project)");
+  opts.integer("--warmup", o->warmup, 0, 10'000'000, "N",
+               "unrecorded round trips per kind, spread over the blocks");
+  opts.integer("--blocks", o->blocks, 1, 1000, "B",
+               "alternating raw/project blocks per kind (noise hits both alike)");
+  opts.integer("--frames", o->frames, 1, 100'000'000, "M", "frames of the throughput run");
+  opts.integer("--rcvbuf", o->rcvbuf, 0, 1 << 30, "BYTES",
+               "SO_RCVBUF of the throughput receiver (1 MiB loses frames in UML)");
+  opts.real("--max-overhead", o->max_overhead, 0.0, 1e9, "PCT",
+            "fail when the project's p50 exceeds raw p50 by more than PCT %");
+  opts.flag("--json", o->json, "print all figures as one JSON document on stdout instead of the table");
+  opts.text("--json-file", o->json_file, "FILE", "also write all figures as JSON to FILE (atomically)");
   return [o] { return run_can_bench(*o); };
 }
 

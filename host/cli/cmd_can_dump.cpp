@@ -107,42 +107,26 @@ int run_can_replay(const replay_options& r) {
 
 command_runner setup_can_dump(CLI::App& app) {
   auto d = std::make_shared<dump_options>();
-  app.footer("Records a CAN interface as a candump -L log. See docs/can-bus.md.");
-  app.add_option("--interface", d->bus.interface, "SocketCAN interface")
-      ->type_name("IFACE")
-      ->check(not_empty())
-      ->capture_default_str();
-  app.add_option("--out", d->out_path, "log file; - = stdout")
-      ->type_name("FILE")
-      ->check(not_empty())
-      ->capture_default_str();
-  app.add_option("--count", d->count, "stop after N frames; 0 = no limit")
-      ->type_name("N")
-      ->check(whole_number())
-      ->capture_default_str();
-  app.add_option("--seconds", d->seconds, "stop after S seconds; 0 = no limit")
-      ->type_name("S")
-      ->check(real_in(0.0, 1e6))
-      ->capture_default_str();
-  app.add_flag("--fd", d->bus.fd, "also receive CAN FD frames (the interface's MTU must be 72)");
-  app.add_flag("--errors", d->bus.deliver_error_frames, "record error frames too");
+  option_set opts(app);
+  opts.footer("Records a CAN interface as a candump -L log. See docs/can-bus.md.");
+  opts.text("--interface", d->bus.interface, "IFACE", "SocketCAN interface");
+  opts.text("--out", d->out_path, "FILE", "log file; - = stdout");
+  opts.whole_number("--count", d->count, "N", "stop after N frames; 0 = no limit");
+  opts.real("--seconds", d->seconds, 0.0, 1e6, "S", "stop after S seconds; 0 = no limit");
+  opts.flag("--fd", d->bus.fd, "also receive CAN FD frames (the interface's MTU must be 72)");
+  opts.flag("--errors", d->bus.deliver_error_frames, "record error frames too");
   return [d] { return run_can_dump(*d); };
 }
 
 command_runner setup_can_replay(CLI::App& app) {
   auto r = std::make_shared<replay_options>();
-  app.footer("Replays a candump -L log onto a CAN interface, keeping its timing. See docs/can-bus.md.");
-  app.add_option("--interface", r->bus.interface, "SocketCAN interface to send on")
-      ->type_name("IFACE")
-      ->check(not_empty())
-      ->capture_default_str();
-  app.add_option("--log", r->log, "the candump -L log")->type_name("FILE")->check(not_empty())->required();
-  app.add_option("--speed", r->speed, "2 = twice as fast; 0 = no waiting between frames")
-      ->type_name("X")
-      ->check(real_in(0.0, 1e6))
-      ->capture_default_str();
-  app.add_option("--only", r->only, "replay only the frames logged on this interface")->type_name("IFACE");
-  app.add_flag("--fd", r->bus.fd, "the interface carries CAN FD (MTU 72)");
+  option_set opts(app);
+  opts.footer("Replays a candump -L log onto a CAN interface, keeping its timing. See docs/can-bus.md.");
+  opts.text("--interface", r->bus.interface, "IFACE", "SocketCAN interface to send on");
+  opts.text("--log", r->log, "FILE", "the candump -L log", true);
+  opts.real("--speed", r->speed, 0.0, 1e6, "X", "2 = twice as fast; 0 = no waiting between frames");
+  opts.text("--only", r->only, "IFACE", "replay only the frames logged on this interface");
+  opts.flag("--fd", r->bus.fd, "the interface carries CAN FD (MTU 72)");
   return [r] { return run_can_replay(*r); };
 }
 

@@ -165,38 +165,28 @@ int run_can_encode(const encode_options& e) {
 
 command_runner setup_can_monitor(CLI::App& app) {
   auto m = std::make_shared<monitor_options>();
-  app.footer(
+  option_set opts(app);
+  opts.footer(
       "Checks every frame on a CAN interface against the message set (id, length, E2E CRC and alive\n"
       "counter, value ranges) and prints one verdict line per frame on stdout, then the counts per\n"
       "verdict on stderr (with --json: only the counts, as JSON on stdout). See docs/can-messages.md.");
-  app.add_option("--interface", m->bus.interface, "SocketCAN interface")
-      ->type_name("IFACE")
-      ->check(not_empty())
-      ->capture_default_str();
-  app.add_option("--count", m->count, "stop after N frames; 0 = until SIGINT/SIGTERM")
-      ->type_name("N")
-      ->check(whole_number())
-      ->capture_default_str();
-  app.add_option("--max-delta", m->max_delta, "largest alive-counter jump accepted as ok_some_lost")
-      ->type_name("N")
-      ->check(integer_in(1, 14))
-      ->capture_default_str();
-  app.add_flag("--json", m->json,
-               "print the counts per verdict as one JSON document on stdout, no frame lines");
+  opts.text("--interface", m->bus.interface, "IFACE", "SocketCAN interface");
+  opts.whole_number("--count", m->count, "N", "stop after N frames; 0 = until SIGINT/SIGTERM");
+  opts.integer("--max-delta", m->max_delta, 1, 14, "N",
+               "largest alive-counter jump accepted as ok_some_lost");
+  opts.flag("--json", m->json, "print the counts per verdict as one JSON document on stdout, no frame lines");
   return [m] { return run_can_monitor(*m); };
 }
 
 command_runner setup_can_encode(CLI::App& app) {
   auto e = std::make_shared<encode_options>();
-  app.footer(
+  option_set opts(app);
+  opts.footer(
       "Encodes one message of the set from physical values and prints it in cansend's syntax:\n"
       "  cpsdrive can-encode --message SENSOR_EGO alive_counter=3 gear=4 speed=30 ...\n"
       "Signals not given are 0 (crc is computed for protected messages).");
-  app.add_option("--message", e->message, "message name, e.g. SENSOR_EGO")
-      ->type_name("NAME")
-      ->check(one_of(message_names()))
-      ->required();
-  app.add_option("assignments", e->assignments, "physical signal values")->type_name("SIGNAL=VALUE");
+  opts.choice("--message", e->message, message_names(), "NAME", "message name, e.g. SENSOR_EGO", true);
+  opts.positionals("assignments", e->assignments, "SIGNAL=VALUE", "physical signal values");
   return [e] { return run_can_encode(*e); };
 }
 

@@ -83,43 +83,22 @@ int run_drive(const drive_options& o) {
 
 command_runner setup_drive(CLI::App& app) {
   auto o = std::make_shared<drive_options>();
-  app.footer(
+  option_set opts(app);
+  opts.footer(
       "Lets the reference driver drive one episode and writes it as a demonstration log (CSV, one row\n"
       "per 20 ms step, written atomically). Exit 1 if the car collided. See docs/sim-reference-driver.md.");
-  app.add_option("--track", o->track, "built-in track")
-      ->type_name("NAME")
-      ->check(one_of(sim::builtin_track_names()))
-      ->capture_default_str();
-  app.add_option("--seed", o->seed, "episode seed (traffic, leader profile, random conditions)")
-      ->type_name("N")
-      ->check(whole_number())
-      ->capture_default_str();
-  app.add_option("--weather", o->weather, "sky; random = drawn from the seed")
-      ->type_name("W")
-      ->check(one_of({"clear", "rain", "fog", "random"}))
-      ->capture_default_str();
-  app.add_option("--traffic", o->traffic, "traffic cars")
-      ->type_name("N")
-      ->check(integer_in(0, 64))
-      ->capture_default_str();
-  app.add_option("--delay", o->delay, "actuation delay in 20 ms steps")
-      ->type_name("STEPS")
-      ->check(integer_in(0, sim::max_actuation_delay_steps))
-      ->capture_default_str();
-  app.add_option("--cut-ins", o->cut_ins, "sudden lane changes per traffic car per minute")
-      ->type_name("PER_MIN")
-      ->check(real_in(0.0, 60.0))
-      ->capture_default_str();
-  app.add_option("--steps", o->steps, "control steps of 20 ms")
-      ->type_name("N")
-      ->check(integer_in(1, 100'000'000))
-      ->capture_default_str();
-  app.add_option("--out", o->out, "the demonstration log")
-      ->type_name("FILE")
-      ->check(not_empty())
-      ->capture_default_str();
-  app.add_flag("--quiet", o->quiet, "no progress lines (on stderr)");
-  app.add_flag("--json", o->json, "print the summary as one JSON document on stdout");
+  opts.choice("--track", o->track, sim::builtin_track_names(), "NAME", "built-in track");
+  opts.whole_number("--seed", o->seed, "N", "episode seed (traffic, leader profile, random conditions)");
+  opts.choice("--weather", o->weather, {"clear", "rain", "fog", "random"}, "W",
+              "sky; random = drawn from the seed");
+  opts.integer("--traffic", o->traffic, 0, 64, "N", "traffic cars");
+  opts.integer("--delay", o->delay, 0, sim::max_actuation_delay_steps, "STEPS",
+               "actuation delay in 20 ms steps");
+  opts.real("--cut-ins", o->cut_ins, 0.0, 60.0, "PER_MIN", "sudden lane changes per traffic car per minute");
+  opts.integer("--steps", o->steps, 1, 100'000'000, "N", "control steps of 20 ms");
+  opts.text("--out", o->out, "FILE", "the demonstration log");
+  opts.flag("--quiet", o->quiet, "no progress lines (on stderr)");
+  opts.flag("--json", o->json, "print the summary as one JSON document on stdout");
   return [o] { return run_drive(*o); };
 }
 

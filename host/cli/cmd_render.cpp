@@ -33,15 +33,12 @@ bool parse_size(const std::string& text, int& width, int& height) {
   return width >= min_side_px && width <= max_side_px && height >= min_side_px && height <= max_side_px;
 }
 
-CLI::Validator frame_size() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        int w = 0, h = 0;
-        if (parse_size(text, w, h)) return {};
-        return "expected WxH with " + std::to_string(min_side_px) + ".." + std::to_string(max_side_px) +
-               " pixels each (e.g. 800x600), got '" + text + "'";
-      },
-      "", "frame_size");
+// Why `text` is not a frame size, or "".
+std::string frame_size_problem(const std::string& text) {
+  int w = 0, h = 0;
+  if (parse_size(text, w, h)) return {};
+  return "expected WxH with " + std::to_string(min_side_px) + ".." + std::to_string(max_side_px) +
+         " pixels each (e.g. 800x600), got '" + text + "'";
 }
 
 struct render_options {
@@ -100,52 +97,24 @@ int run_render(render_options& ro) {
 command_runner setup_render(CLI::App& app) {
   auto o = std::make_shared<render_options>();
   sim::render_episode_options& e = o->episode;  // its defaults are the options' defaults
-  app.footer(
+  option_set opts(app);
+  opts.footer(
       "Drives an episode with the reference driver and draws it from above: <out>/frame_00000.png ...\n"
       "and <out>/overview.png. See docs/sim-render.md.");
-  app.add_option("--track", e.track_name, "built-in track")
-      ->type_name("NAME")
-      ->check(one_of(sim::builtin_track_names()))
-      ->capture_default_str();
-  app.add_option("--seed", e.seed, "world seed")
-      ->type_name("N")
-      ->check(whole_number())
-      ->capture_default_str();
-  app.add_option("--weather", o->weather, "sky")
-      ->type_name("W")
-      ->check(one_of({"clear", "rain", "fog"}))
-      ->capture_default_str();
-  app.add_option("--traffic", e.traffic_cars, "traffic cars")
-      ->type_name("N")
-      ->check(integer_in(0, 64))
-      ->capture_default_str();
-  app.add_option("--steps", e.steps, "control steps of 20 ms")
-      ->type_name("N")
-      ->check(integer_in(1, 10'000'000))
-      ->capture_default_str();
-  app.add_option("--every", e.every, "a frame every K steps")
-      ->type_name("K")
-      ->check(integer_in(1, 10'000'000))
-      ->capture_default_str();
-  app.add_option("--out", o->out_dir, "output folder, created if missing")
-      ->type_name("DIR")
-      ->check(not_empty())
-      ->capture_default_str();
-  app.add_option("--size", o->size, "frame size in pixels, 16..4096 each")
-      ->type_name("WxH")
-      ->check(frame_size())
-      ->capture_default_str();
-  app.add_option("--view", o->view, "follow (heading up), north (north up) or track (whole track)")
-      ->type_name("V")
-      ->check(one_of({"follow", "north", "track"}))
-      ->capture_default_str();
-  app.add_option("--mpp", e.metres_per_pixel, "metres per pixel of the follow views")
-      ->type_name("M")
-      ->check(real_in(0.01, 100.0))
-      ->capture_default_str();
-  app.add_flag("--no-stop", o->no_stop, "keep driving after a collision or leaving the road");
-  app.add_flag("--quiet", o->quiet, "no progress lines (on stderr)");
-  app.add_flag("--json", o->json, "print the summary as one JSON document on stdout");
+  opts.choice("--track", e.track_name, sim::builtin_track_names(), "NAME", "built-in track");
+  opts.whole_number("--seed", e.seed, "N", "world seed");
+  opts.choice("--weather", o->weather, {"clear", "rain", "fog"}, "W", "sky");
+  opts.integer("--traffic", e.traffic_cars, 0, 64, "N", "traffic cars");
+  opts.integer("--steps", e.steps, 1, 10'000'000, "N", "control steps of 20 ms");
+  opts.integer("--every", e.every, 1, 10'000'000, "K", "a frame every K steps");
+  opts.text("--out", o->out_dir, "DIR", "output folder, created if missing");
+  opts.checked_text("--size", o->size, "WxH", "frame size in pixels, 16..4096 each", frame_size_problem);
+  opts.choice("--view", o->view, {"follow", "north", "track"}, "V",
+              "follow (heading up), north (north up) or track (whole track)");
+  opts.real("--mpp", e.metres_per_pixel, 0.01, 100.0, "M", "metres per pixel of the follow views");
+  opts.flag("--no-stop", o->no_stop, "keep driving after a collision or leaving the road");
+  opts.flag("--quiet", o->quiet, "no progress lines (on stderr)");
+  opts.flag("--json", o->json, "print the summary as one JSON document on stdout");
   return [o] { return run_render(*o); };
 }
 

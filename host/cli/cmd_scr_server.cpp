@@ -115,60 +115,34 @@ command_runner setup_scr_server(CLI::App& app) {
   auto c = std::make_shared<scr_server_cli>();
   host::scr_server_options& o = c->server;
   c->port = o.port;
-  app.footer(
+  option_set opts(app);
+  opts.footer(
       "Serves the cpsdrive world over TORCS' scr_server UDP protocol (SCR championship clients,\n"
       "gym_torcs' snakeoil). See docs/sim-scr-protocol.md, section \"UDP server\".");
-  app.add_option("--port", c->port, "UDP port; 0 = any free port (printed)")
-      ->type_name("N")
-      ->check(integer_in(0, 65535))
-      ->capture_default_str();
-  app.add_option("--bind", o.bind_address, "local address to bind")
-      ->type_name("ADDR")
-      ->check(not_empty())
-      ->capture_default_str();
-  app.add_option("--track", o.track, "built-in track")
-      ->type_name("NAME")
-      ->check(one_of(sim::builtin_track_names()))
-      ->capture_default_str();
-  app.add_option("--seed", o.seed, "world seed (traffic, leader profile, random conditions)")
-      ->type_name("N")
-      ->check(whole_number())
-      ->capture_default_str();
-  app.add_option("--weather", c->weather, "sky; random = per race, from the seed")
-      ->type_name("W")
-      ->check(one_of({"clear", "rain", "fog", "random"}))
-      ->capture_default_str();
-  app.add_option("--delay", c->delay, "actuation delay in 20 ms ticks")
-      ->type_name("STEPS")
-      ->check(integer_in(0, sim::max_actuation_delay_steps))
-      ->capture_default_str();
-  app.add_option("--cut-ins", c->cut_ins, "sudden lane changes per traffic car per minute")
-      ->type_name("PER_MIN")
-      ->check(real_in(0.0, 60.0))
-      ->capture_default_str();
-  app.add_option("--max-steps", o.max_steps, "send ***shutdown*** and exit after N ticks in total; 0 = never")
-      ->type_name("N")
-      ->check(whole_number())
-      ->capture_default_str();
-  app.add_option("--timeout-ms", c->timeout_ms, "wait for a control reply per tick, then reuse the last one")
-      ->type_name("MS")
-      ->check(integer_in(0, 60000))
-      ->capture_default_str();
-  app.add_option("--gearbox", c->gearbox, "manual (the client's gear, as TORCS) or auto (simulator shifts)")
-      ->type_name("MODE")
-      ->check(one_of({"manual", "auto"}))
-      ->capture_default_str();
-  app.add_option("--restart-seed", c->restart_seed, "world seed after (meta 1): same or next (seed + 1)")
-      ->type_name("MODE")
-      ->check(one_of({"same", "next"}))
-      ->capture_default_str();
-  app.add_flag("--end-on-crash", o.end_on_crash,
-               "send ***shutdown*** and exit when the car collides or leaves the road");
-  app.add_flag("--realtime", o.realtime, "pace ticks to 20 ms of wall time");
-  app.add_flag("--quiet", c->quiet, "no status lines on stderr");
-  app.add_flag("--json", c->json,
-               "print the end-of-run counters as one JSON document on stdout (the listening line goes to "
-               "stderr)");
+  opts.integer("--port", c->port, 0, 65535, "N", "UDP port; 0 = any free port (printed)");
+  opts.text("--bind", o.bind_address, "ADDR", "local address to bind");
+  opts.choice("--track", o.track, sim::builtin_track_names(), "NAME", "built-in track");
+  opts.whole_number("--seed", o.seed, "N", "world seed (traffic, leader profile, random conditions)");
+  opts.choice("--weather", c->weather, {"clear", "rain", "fog", "random"}, "W",
+              "sky; random = per race, from the seed");
+  opts.integer("--delay", c->delay, 0, sim::max_actuation_delay_steps, "STEPS",
+               "actuation delay in 20 ms ticks");
+  opts.real("--cut-ins", c->cut_ins, 0.0, 60.0, "PER_MIN", "sudden lane changes per traffic car per minute");
+  opts.whole_number("--max-steps", o.max_steps, "N",
+                    "send ***shutdown*** and exit after N ticks in total; 0 = never");
+  opts.integer("--timeout-ms", c->timeout_ms, 0, 60000, "MS",
+               "wait for a control reply per tick, then reuse the last one");
+  opts.choice("--gearbox", c->gearbox, {"manual", "auto"}, "MODE",
+              "manual (the client's gear, as TORCS) or auto (simulator shifts)");
+  opts.choice("--restart-seed", c->restart_seed, {"same", "next"}, "MODE",
+              "world seed after (meta 1): same or next (seed + 1)");
+  opts.flag("--end-on-crash", o.end_on_crash,
+            "send ***shutdown*** and exit when the car collides or leaves the road");
+  opts.flag("--realtime", o.realtime, "pace ticks to 20 ms of wall time");
+  opts.flag("--quiet", c->quiet, "no status lines on stderr");
+  opts.flag(
+      "--json", c->json,
+      "print the end-of-run counters as one JSON document on stdout (the listening line goes to stderr)");
   return [c] { return run_scr_server(*c); };
 }
 
