@@ -1,71 +1,79 @@
-// cpsdrive::cli argument parsing shared by the subcommands: `--name value`, `--name=value` and
-// boolean `--flag`s, declared with a help line each. Every problem is a usage_error whose message
-// names the flag and the value, so the user sees what to fix; main() turns it into exit code 2.
+// cpsdrive::cli options of the subcommands, on CLI11. A subcommand declares each option through
+// option_set, typed and checked, so a bad value fails the same way everywhere: CLI11 prefixes the
+// option's name ("--steps: value 0 not in range [1, 10000000]") and main() turns the error into exit
+// code 2. The checks read the text strictly before CLI11 converts it (CLI11 2.1 alone would accept
+// "0x10" as 16 and wrap "-5" into a huge unsigned value). --help shows every option's type, range or
+// choices and default.
+//
+// Only args.cpp and main.cpp include CLI11: each inclusion costs about 10 s of -O3 compile time (its
+// global validator objects), so the command files see CLI::App as a declared name only.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
-#include <map>
-#include <span>
+#include <functional>
 #include <stdexcept>
 #include <string>
-#include <string_view>
 #include <vector>
+
+namespace CLI {
+class App;
+}
 
 namespace cpsdrive::cli {
 
-// Exit codes of the cpsdrive executable.
+// Exit codes of the cpsdrive executable (docs/cli.md).
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_failure = 1;  // the command ran and failed (e.g. the port is taken)
 inline constexpr int exit_usage = 2;    // bad command line
 
+// A bad command line found after parsing (e.g. two options that contradict each other): exit 2.
 class usage_error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-class arg_parser {
+// Returns "" when `text` is acceptable, else what is wrong with it (CLI11 prefixes the option).
+using text_check = std::function<std::string(const std::string& text)>;
+
+// The options of one subcommand. `name` is the long form with its dashes ("--steps"), `type` the
+// placeholder shown in --help ("N"); the value bound holds the default, shown in --help, and
+// receives what the user gave. Each option may be given once.
+class option_set {
  public:
-  // `program` as shown in the usage line (e.g. "cpsdrive scr-server"), `summary` one sentence.
-  arg_parser(std::string program, std::string summary);
+  explicit option_set(CLI::App& app) : app_(app) {}
 
-  // An option taking a value, with its default ("" = none) shown in the help.
-  void add_option(std::string name, std::string value_name, std::string help, std::string default_value);
-  // A boolean flag, false unless given.
-  void add_flag(std::string name, std::string help);
+  // Shown under the options in --help: what the command does, where its doc is.
+  void footer(const std::string& text);
 
-  // Parses the arguments after the subcommand's name. `--help`/`-h` sets help_requested() and stops.
-  // Throws usage_error for an unknown option, a missing value, a repeated option or a positional
-  // argument.
-  void parse(std::span<const std::string_view> args);
-
-  bool help_requested() const { return help_; }
-  std::string help_text() const;
-
-  bool flag(std::string_view name) const;
-  // The value given, or the default.
-  std::string value(std::string_view name) const;
-  // The value as an integer in [min, max]; throws usage_error naming the option and the value.
-  std::int64_t integer(std::string_view name, std::int64_t min, std::int64_t max) const;
-  std::uint64_t unsigned_integer(std::string_view name) const;
-  // The value as a finite decimal number in [min, max]; throws usage_error naming the option.
-  double real(std::string_view name, double min, double max) const;
-  // The value, which must be one of `allowed`.
-  std::string choice(std::string_view name, std::span<const std::string> allowed) const;
+  // A decimal integer in [min, max].
+  void integer(const std::string& name, int& value, std::int64_t min, std::int64_t max,
+               const std::string& type, const std::string& help);
+  void integer(const std::string& name, std::size_t& value, std::int64_t min, std::int64_t max,
+               const std::string& type, const std::string& help);
+  // A decimal integer >= 0 that fits 64 bits (seeds; counts where 0 means "no limit").
+  void whole_number(const std::string& name, std::uint64_t& value, const std::string& type,
+                    const std::string& help);
+  // A finite decimal number in [min, max] (no nan, no inf).
+  void real(const std::string& name, double& value, double min, double max, const std::string& type,
+            const std::string& help);
+  // One of `allowed`, spelled exactly; --help lists them. `required`: the option must be given.
+  void choice(const std::string& name, std::string& value, const std::vector<std::string>& allowed,
+              const std::string& type, const std::string& help, bool required = false);
+  // Any text but the empty string (paths, interface names); `required`: the option must be given.
+  void text(const std::string& name, std::string& value, const std::string& type, const std::string& help,
+            bool required = false);
+  // Text that `check` accepts (e.g. a frame size "800x600").
+  void checked_text(const std::string& name, std::string& value, const std::string& type,
+                    const std::string& help, text_check check);
+  // A flag: false unless given.
+  void flag(const std::string& name, bool& value, const std::string& help);
+  // Positional arguments (e.g. can-encode's "signal=value" pairs), any number of them.
+  void positionals(const std::string& name, std::vector<std::string>& values, const std::string& type,
+                   const std::string& help);
 
  private:
-  struct spec {
-    std::string name;
-    std::string value_name;  // empty for a flag
-    std::string help;
-    std::string default_value;
-  };
-  const spec& find(std::string_view name) const;
-
-  std::string program_;
-  std::string summary_;
-  std::vector<spec> specs_;
-  std::map<std::string, std::string, std::less<>> given_;
-  bool help_ = false;
+  CLI::App& app_;
 };
 
 }  // namespace cpsdrive::cli

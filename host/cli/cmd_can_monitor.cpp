@@ -7,11 +7,14 @@
 #include <charconv>
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "cli/json_output.hpp"
 #include "cpsdrive/fw/can_messages.h"
 #include "cpsdrive/fw/can_rx.h"
 #include "cpsdrive/host/can/candump_log.hpp"
@@ -27,8 +30,13 @@ std::string hex_id(std::uint32_t id) {
   return buf;
 }
 
-// "SENSOR_EGO accepted e2e=ok gear=4 speed=30.5 ..." for one frame, through the checked receive.
-std::string describe_frame(fw::message_rx& rx, const fw::can_frame& frame) {
+struct frame_report {
+  std::string line;     // "SENSOR_EGO accepted e2e=ok gear=4 speed=30.5 ..."
+  std::string verdict;  // fw::rx_verdict_name, or "ignored" for frames the message set cannot hold
+};
+
+// One frame through the checked receive.
+frame_report describe_frame(fw::message_rx& rx, const fw::can_frame& frame) {
   double values[fw::max_signals_per_message] = {};
   const fw::rx_result r = fw::message_rx_check(&rx, frame, values, fw::max_signals_per_message);
   std::string line = hex_id(frame.id) + " " + (r.message != nullptr ? r.message->name : "-") + " " +
@@ -52,43 +60,41 @@ std::string describe_frame(fw::message_rx& rx, const fw::can_frame& frame) {
       line += std::string(" ") + s.name + "=" + value;
     }
   }
-  return line;
+  return {line, fw::rx_verdict_name(r.verdict)};
 }
 
-int run_can_monitor(std::span<const std::string_view> args) {
-  arg_parser p(
-      "cpsdrive can-monitor",
-      "Check every frame on a CAN interface against the message set (id, length, E2E CRC and\n"
-      "alive counter, value ranges) and print one verdict line per frame. See docs/can-messages.md.");
-  p.add_option("interface", "IFACE", "SocketCAN interface", "vcan0");
-  p.add_option("count", "N", "stop after N frames; 0 = until SIGINT/SIGTERM", "0");
-  p.add_option("max-delta", "N", "largest alive-counter jump accepted as ok_some_lost, 1..14", "2");
-  p.parse(args);
-  if (p.help_requested()) {
-    std::cout << p.help_text();
-    return exit_ok;
-  }
-  host::can::socketcan_options o;
-  o.interface = p.value("interface");
-  const auto count = p.unsigned_integer("count");
+struct monitor_options {
+  host::can::socketcan_options bus;
+  std::uint64_t count = 0;
+  int max_delta = 2;
+  bool json = false;
+};
+
+int run_can_monitor(const monitor_options& m) {
+  const host::can::socketcan_options& o = m.bus;
+  const std::uint64_t count = m.count;
   fw::message_rx rx{};
-  fw::message_rx_init(&rx, static_cast<std::uint8_t>(p.integer("max-delta", 1, 14)));
+  fw::message_rx_init(&rx, static_cast<std::uint8_t>(m.max_delta));
 
   boost::asio::io_context io;
   host::can::socketcan_bus bus(io, o);
   boost::asio::signal_set signals(io, SIGINT, SIGTERM);
   signals.async_wait([&](const boost::system::error_code&, int) { io.stop(); });
   std::uint64_t seen = 0;
+  std::map<std::string, std::uint64_t> verdicts;  // sorted: a stable order in the text and the JSON
   boost::system::error_code failure;
   // The bus hands out the message set's frames directly; anything else is shown as ignored.
   host::can::receive_each_message(
       bus,
       [&](const fw::can_frame& frame, std::chrono::nanoseconds) {
-        std::cout << describe_frame(rx, frame) << std::endl;
+        const frame_report report = describe_frame(rx, frame);
+        ++verdicts[report.verdict];
+        if (!m.json) std::cout << report.line << std::endl;
         return count == 0 || ++seen < count;
       },
       [&](const host::can::frame& f, const std::string& why) {
-        std::cout << host::can::format_frame(f) << " - ignored (" << why << ")" << std::endl;
+        ++verdicts["ignored"];
+        if (!m.json) std::cout << host::can::format_frame(f) << " - ignored (" << why << ")" << std::endl;
         return count == 0 || ++seen < count;
       },
       [&](const boost::system::error_code& ec) {
@@ -98,35 +104,40 @@ int run_can_monitor(std::span<const std::string_view> args) {
   std::cerr << "can-monitor: listening on " << o.interface << std::endl;
   io.run();
   if (failure) throw std::runtime_error("receive on " + o.interface + " failed: " + failure.message());
+  std::uint64_t frames = 0;
+  for (const auto& [verdict, n] : verdicts) frames += n;
+  if (m.json) {
+    print_json(
+        {{"command", "can-monitor"}, {"interface", o.interface}, {"frames", frames}, {"verdicts", verdicts}});
+  } else {
+    std::cerr << "can-monitor: " << frames << " frames";
+    for (const auto& [verdict, n] : verdicts) std::cerr << ", " << verdict << " " << n;
+    std::cerr << std::endl;
+  }
   return exit_ok;
 }
 
-int run_can_encode(std::span<const std::string_view> args) {
-  // Positional "name=value" pairs do not fit the option parser: split them off first.
-  std::vector<std::string_view> options;
-  std::vector<std::string_view> assignments;
-  for (std::string_view a : args) {
-    const bool assignment = !a.starts_with("--") && a.find('=') != std::string_view::npos;
-    (assignment ? assignments : options).push_back(a);
-  }
-  arg_parser p("cpsdrive can-encode",
-               "Encode one message of the set from physical values and print it in cansend's syntax:\n"
-               "  cpsdrive can-encode --message SENSOR_EGO alive_counter=3 gear=4 speed=30 ...\n"
-               "Signals not given are 0 (crc is computed for protected messages).");
-  p.add_option("message", "NAME", "message name, e.g. SENSOR_EGO", "");
-  p.parse(options);
-  if (p.help_requested()) {
-    std::cout << p.help_text();
-    return exit_ok;
-  }
-  const std::string name = p.value("message");
+struct encode_options {
+  std::string message;
+  std::vector<std::string> assignments;  // "signal=value"
+};
+
+std::vector<std::string> message_names() {
+  std::vector<std::string> names;
+  for (const fw::message_desc& d : fw::message_table) names.emplace_back(d.name);
+  return names;
+}
+
+int run_can_encode(const encode_options& e) {
+  const std::string& name = e.message;
   const fw::message_desc* m = nullptr;
   for (const fw::message_desc& d : fw::message_table) {
     if (name == d.name) m = &d;
   }
-  if (m == nullptr) throw usage_error("option '--message': unknown message '" + name + "'");
+  if (m == nullptr) throw usage_error("--message: unknown message '" + name + "'");  // one_of() checked it
   double values[fw::max_signals_per_message] = {};
-  for (std::string_view a : assignments) {
+  for (const std::string& assignment : e.assignments) {
+    const std::string_view a = assignment;
     const auto eq = a.find('=');
     if (eq == std::string_view::npos)
       throw usage_error("expected signal=value, got '" + std::string(a) + "'");
@@ -153,11 +164,38 @@ int run_can_encode(std::span<const std::string_view> args) {
   return exit_ok;
 }
 
+command_runner setup_can_monitor(CLI::App& app) {
+  auto m = std::make_shared<monitor_options>();
+  option_set opts(app);
+  opts.footer(
+      "Checks every frame on a CAN interface against the message set (id, length, E2E CRC and alive\n"
+      "counter, value ranges) and prints one verdict line per frame on stdout, then the counts per\n"
+      "verdict on stderr (with --json: only the counts, as JSON on stdout). See docs/can-messages.md.");
+  opts.text("--interface", m->bus.interface, "IFACE", "SocketCAN interface");
+  opts.whole_number("--count", m->count, "N", "stop after N frames; 0 = until SIGINT/SIGTERM");
+  opts.integer("--max-delta", m->max_delta, 1, 14, "N",
+               "largest alive-counter jump accepted as ok_some_lost");
+  opts.flag("--json", m->json, "print the counts per verdict as one JSON document on stdout, no frame lines");
+  return [m] { return run_can_monitor(*m); };
+}
+
+command_runner setup_can_encode(CLI::App& app) {
+  auto e = std::make_shared<encode_options>();
+  option_set opts(app);
+  opts.footer(
+      "Encodes one message of the set from physical values and prints it in cansend's syntax:\n"
+      "  cpsdrive can-encode --message SENSOR_EGO alive_counter=3 gear=4 speed=30 ...\n"
+      "Signals not given are 0 (crc is computed for protected messages).");
+  opts.choice("--message", e->message, message_names(), "NAME", "message name, e.g. SENSOR_EGO", true);
+  opts.positionals("assignments", e->assignments, "SIGNAL=VALUE", "physical signal values");
+  return [e] { return run_can_encode(*e); };
+}
+
 const command_registration monitor_registration{
     {"can-monitor", "check frames on a CAN interface against the message set (E2E, ranges)",
-     run_can_monitor}};
+     setup_can_monitor}};
 const command_registration encode_registration{
-    {"can-encode", "encode a message of the set, printed for cansend", run_can_encode}};
+    {"can-encode", "encode a message of the set, printed for cansend", setup_can_encode}};
 
 }  // namespace
 }  // namespace cpsdrive::cli
