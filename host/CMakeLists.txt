@@ -20,7 +20,7 @@ cpsdrive_warnings(cpsdrive_host_cli_args)
 file(GLOB cpsdrive_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_*.cpp)
 add_executable(cpsdrive cli/main.cpp ${cpsdrive_cli_commands})
 target_link_libraries(cpsdrive PRIVATE cpsdrive_host_cli_args cpsdrive_host_scr cpsdrive_host_can cpsdrive_sim_render
-  cpsdrive_sim_driver cpsdrive_fw_messages cpsdrive_fw_e2e)
+  cpsdrive_sim_driver cpsdrive_fw_messages cpsdrive_fw_e2e cpsdrive_base)
 cpsdrive_warnings(cpsdrive)
 
 # CAN: frames, candump -L logs, the bus interface and its back ends, the bench (src/can/CMakeLists.txt;

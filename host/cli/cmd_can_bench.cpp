@@ -4,11 +4,7 @@
 // sustained throughput; and the bus load of one control step (exact, worst case, in-process medium).
 // Exit 1 when the project's p50 overhead exceeds --max-overhead or anything was lost or failed E2E.
 // See docs/can-bench.md.
-#include <unistd.h>
-
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -21,6 +17,7 @@
 #include "cli/command.hpp"
 #include "cli/json_output.hpp"
 #include "cli/progress.hpp"
+#include "cpsdrive/base/atomic_file.hpp"
 #include "cpsdrive/host/can/bench/bus_load.hpp"
 #include "cpsdrive/host/can/bench/ping_pong.hpp"
 #include "cpsdrive/host/can/bench/throughput.hpp"
@@ -47,26 +44,6 @@ nlohmann::json json_latency(const bench::latency_summary& s, const bench::ping_p
           {"max_us", s.max_us},         {"round_trips_per_s", s.round_trips_per_s},
           {"e2e_errors", r.e2e_errors}, {"decode_errors", r.decode_errors},
           {"mismatches", r.mismatches}, {"error", r.error}};
-}
-
-// Temp file in the same directory, then rename: a reader never sees half a file.
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::filesystem::path target(path);
-  std::filesystem::path temp = target;
-  temp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write '" + temp.string() + "'");
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("writing '" + temp.string() + "' failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, target, ec);
-  if (ec) {
-    std::filesystem::remove(temp);
-    throw std::runtime_error("cannot rename '" + temp.string() + "' to '" + path + "': " + ec.message());
-  }
 }
 
 struct bench_options {
@@ -267,7 +244,7 @@ int run_can_bench(const bench_options& opt) {
                               {"failures", failures},
                               {"pass", failures.empty()}};
     if (opt.json) print_json(j);
-    if (!opt.json_file.empty()) write_atomically(opt.json_file, j.dump(2) + "\n");
+    if (!opt.json_file.empty()) base::write_file_atomically(opt.json_file, j.dump(2) + "\n", "can-bench --json-file");
   }
 
   for (const std::string& f : failures) std::cerr << "can-bench: FAIL: " << f << "\n";
