@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "fast_trig.hpp"
 
 namespace cpsdrive::sim {
 
@@ -79,21 +82,38 @@ void sense_ranges(const track& road, double x_m, double y_m, double yaw_rad, con
   }
   const pose2 origin = sensor_origin(x_m, y_m, yaw_rad, beams);
   const double max_range = beams.max_range_m;
+  // Per box, once for all beams: its centre relative to the origin and its circumscribed radius (the
+  // same expressions the per-beam test used, so the same values). The boxes are the world's few cars.
+  constexpr std::size_t cached_boxes = 32;
+  struct box_ref {
+    double cx, cy, radius;
+  };
+  box_ref refs[cached_boxes];
+  const std::size_t n_cached = std::min(boxes.size(), cached_boxes);
+  for (std::size_t k = 0; k < n_cached; ++k) {
+    const vehicle_box& box = boxes[k];
+    refs[k] = {box.x_m - origin.x_m, box.y_m - origin.y_m,
+               0.5 * std::sqrt(box.length_m * box.length_m + box.width_m * box.width_m)};
+  }
   for (std::size_t i = 0; i < out.size(); ++i) {
     const double angle = yaw_rad + beams.angles_rad[i];
-    double r = std::min(road.cast_ray_to_edges(origin.x_m, origin.y_m, angle, max_range), max_range);
-    const double dx = std::cos(angle);
-    const double dy = std::sin(angle);
-    for (const vehicle_box& box : boxes) {
+    const detail::sin_cos_pair dir = detail::fast_sin_cos(angle);
+    const double dx = dir.cos;
+    const double dy = dir.sin;
+    double r = std::min(road.cast_ray_dir_to_edges_hit(origin.x_m, origin.y_m, dx, dy, max_range).distance_m,
+                        max_range);
+    for (std::size_t k = 0; k < boxes.size(); ++k) {
+      const vehicle_box& box = boxes[k];
       // Cheap reject: the box's circumscribed circle is behind the origin or beyond the current best.
-      const double cx = box.x_m - origin.x_m;
-      const double cy = box.y_m - origin.y_m;
-      const double radius = 0.5 * std::sqrt(box.length_m * box.length_m + box.width_m * box.width_m);
-      const double along = cx * dx + cy * dy;
-      const double across = cx * dy - cy * dx;
-      if (along + radius < 0.0 || along - radius > r || std::abs(across) > radius) continue;
-      r = std::min(
-          r, ray_box(origin.x_m, origin.y_m, dx, dy, box, std::cos(box.yaw_rad), std::sin(box.yaw_rad), r));
+      const box_ref ref = k < n_cached ? refs[k]
+                                       : box_ref{box.x_m - origin.x_m, box.y_m - origin.y_m,
+                                                 0.5 * std::sqrt(box.length_m * box.length_m +
+                                                                 box.width_m * box.width_m)};
+      const double along = ref.cx * dx + ref.cy * dy;
+      const double across = ref.cx * dy - ref.cy * dx;
+      if (along + ref.radius < 0.0 || along - ref.radius > r || std::abs(across) > ref.radius) continue;
+      const detail::sin_cos_pair yaw = detail::fast_sin_cos(box.yaw_rad);
+      r = std::min(r, ray_box(origin.x_m, origin.y_m, dx, dy, box, yaw.cos, yaw.sin, r));
     }
     out[i] = r;
   }
@@ -110,7 +130,7 @@ void apply_range_noise(std::span<double> ranges, const sensor_noise& noise, spli
       r = effective_max;
       continue;
     }
-    const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * pi * u2);
+    const double z = std::sqrt(-2.0 * std::log(u1)) * detail::fast_sin_cos(2.0 * pi * u2).cos;
     r = std::clamp(std::min(r, effective_max) + noise.range_sigma_m * z, 0.0, effective_max);
   }
 }

@@ -10,6 +10,8 @@
 #include <string>
 #include <utility>
 
+#include "fast_trig.hpp"
+
 namespace cpsdrive::sim {
 namespace {
 
@@ -41,7 +43,8 @@ pose2 segment_pose(const track_segment& seg, double u_m, double offset_m) {
   const double k = seg.curvature_per_m;
   const double phi = seg.start_angle_rad + k * u_m;
   const double r = seg.radius_m - std::copysign(1.0, k) * offset_m;
-  return {seg.center_x_m + r * std::cos(phi), seg.center_y_m + r * std::sin(phi),
+  const detail::sin_cos_pair t = detail::fast_sin_cos(phi);
+  return {seg.center_x_m + r * t.cos, seg.center_y_m + r * t.sin,
           seg.start.heading_rad + k * u_m};
 }
 
@@ -195,7 +198,7 @@ track::Local track::local_of(const track_segment& seg, double x_m, double y_m) c
   const double k = seg.curvature_per_m;
   // Angle from the mid direction to (dx, dy), in [-pi, pi], without wrapping.
   const double delta =
-      std::atan2(cross(seg.mid_dir_x, seg.mid_dir_y, dx, dy), seg.mid_dir_x * dx + seg.mid_dir_y * dy);
+      detail::fast_atan2(cross(seg.mid_dir_x, seg.mid_dir_y, dx, dy), seg.mid_dir_x * dx + seg.mid_dir_y * dy);
   const double r = std::sqrt(dx * dx + dy * dy);
   return {0.5 * seg.length_m + delta / k, std::copysign(1.0, k) * (seg.radius_m - r)};
 }
@@ -281,8 +284,11 @@ track_projection track::project(double x_m, double y_m, std::size_t hint_segment
 }
 
 edge_hit track::cast_ray_to_edges_hit(double x_m, double y_m, double angle_rad, double max_range_m) const {
-  const double dx = std::cos(angle_rad);
-  const double dy = std::sin(angle_rad);
+  return cast_ray_dir_to_edges_hit(x_m, y_m, std::cos(angle_rad), std::sin(angle_rad), max_range_m);
+}
+
+edge_hit track::cast_ray_dir_to_edges_hit(double x_m, double y_m, double dx, double dy,
+                                          double max_range_m) const {
   edge_hit hit{max_range_m, track_edge::none, 0};
   for (std::size_t i = 0; i < segments_.size(); ++i) {
     const track_segment& seg = segments_[i];

@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <numbers>
 
+#include "fast_trig.hpp"
+
 namespace cpsdrive::sim {
 namespace {
 
@@ -58,23 +60,61 @@ double engine_rpm_at(const vehicle_params& params, int gear, double vx_mps) noex
   return wheel_radps * gear_ratio(params, gear) * params.final_drive_ratio * rpm_per_radps;
 }
 
-vehicle_state vehicle_step(const vehicle_params& p, const road_surface& surface, const vehicle_state& s,
-                           const vehicle_controls& controls, double dt_s) noexcept {
-  if (!(dt_s > 0.0)) return s;
+namespace {
+
+// What a substep needs of the controls and parameters, worked out once per control step: the
+// controls are held for all its substeps, so the steering trigonometry is done once, and the
+// parameters' reciprocals turn the substep's divisions (long latency, on its critical path) into
+// multiplications.
+struct held_controls {
+  const vehicle_controls* controls;
+  double throttle;
+  double brake;
+  double steer_rad;
+  double cos_d;
+  double sin_d;
+  double tan_d;
+  double inv_mass;
+  double inv_wheelbase;
+  double inv_yaw_inertia;
+  double inv_wheel_radius;
+  double inv_blend_span;  // 1 / (dynamic_above - kinematic_below)
+};
+
+held_controls hold(const vehicle_params& p, const vehicle_controls& controls) noexcept {
+  held_controls h{};
+  h.controls = &controls;
+  h.throttle = clamp_finite(controls.throttle, 0.0, 1.0);
+  h.brake = clamp_finite(controls.brake, 0.0, 1.0);
+  h.steer_rad = clamp_finite(controls.steer, -1.0, 1.0) * p.max_steer_rad;
+  h.cos_d = std::cos(h.steer_rad);
+  h.sin_d = std::sin(h.steer_rad);
+  h.tan_d = std::tan(h.steer_rad);
+  h.inv_mass = 1.0 / p.mass_kg;
+  h.inv_wheelbase = 1.0 / (p.cg_to_front_axle_m + p.cg_to_rear_axle_m);
+  h.inv_yaw_inertia = 1.0 / p.yaw_inertia_kgm2;
+  h.inv_wheel_radius = 1.0 / p.wheel_radius_m;
+  h.inv_blend_span = 1.0 / (p.dynamic_above_mps - p.kinematic_below_mps);
+  return h;
+}
+
+// Writes the state after one substep into n (every field; n and s are distinct objects, so the
+// 100-byte state is not copied per substep).
+void substep(const vehicle_params& p, const road_surface& surface, const vehicle_state& s,
+             const held_controls& held, double dt_s, double inv_dt, vehicle_state& n) noexcept {
+  const vehicle_controls& controls = *held.controls;
   constexpr double g = standard_gravity_mps2;
   const double m = p.mass_kg;
   const double a = p.cg_to_front_axle_m;
   const double b = p.cg_to_rear_axle_m;
-  const double wheelbase_m = a + b;
   const double mu = clamp_finite(surface.mu, 0.0, 10.0);
-  const double throttle = clamp_finite(controls.throttle, 0.0, 1.0);
-  const double brake = clamp_finite(controls.brake, 0.0, 1.0);
-  const double steer_rad = clamp_finite(controls.steer, -1.0, 1.0) * p.max_steer_rad;
+  const double throttle = held.throttle;
+  const double brake = held.brake;
+  const double steer_rad = held.steer_rad;
   const double vx = std::max(s.vx_mps, 0.0);
   const double vy = s.vy_mps;
   const double r = s.yaw_rate_radps;
 
-  vehicle_state n = s;
   n.steer_rad = steer_rad;
 
   // Powertrain: rpm from the wheels, clamped to idle..redline for the torque lookup; fuel cut at
@@ -87,7 +127,7 @@ vehicle_state vehicle_step(const vehicle_params& p, const road_surface& surface,
     n.engine_rpm = std::clamp(wheel_rpm_of_engine, p.idle_rpm, p.redline_rpm);
     if (wheel_rpm_of_engine < p.redline_rpm) {
       const double engine_nm = throttle * engine_torque_nm(p, n.engine_rpm);
-      drive_force_n = engine_nm * ratio * p.final_drive_ratio * p.driveline_efficiency / p.wheel_radius_m;
+      drive_force_n = engine_nm * ratio * p.final_drive_ratio * p.driveline_efficiency * held.inv_wheel_radius;
     }
   } else {
     n.engine_rpm = p.idle_rpm;
@@ -96,7 +136,7 @@ vehicle_state vehicle_step(const vehicle_params& p, const road_surface& surface,
   // Axle loads with longitudinal load transfer from the last substep's acceleration.
   const double weight_n = m * g;
   const double front_load_n =
-      std::clamp(m * (g * b - s.accel_long_mps2 * p.cg_height_m) / wheelbase_m, 0.0, weight_n);
+      std::clamp(m * (g * b - s.accel_long_mps2 * p.cg_height_m) * held.inv_wheelbase, 0.0, weight_n);
   const double rear_load_n = weight_n - front_load_n;
   const double front_limit_n = mu * front_load_n;
   const double rear_limit_n = mu * rear_load_n;
@@ -111,8 +151,8 @@ vehicle_state vehicle_step(const vehicle_params& p, const road_surface& surface,
 
   // Lateral tyre forces: linear in the slip angle, saturated at what the friction circle leaves
   // after the longitudinal force (longitudinal force has priority).
-  const double slip_front_rad = std::atan2(vy + a * r, vx) - steer_rad;
-  const double slip_rear_rad = std::atan2(vy - b * r, vx);
+  const double slip_front_rad = detail::fast_atan2(vy + a * r, vx) - steer_rad;
+  const double slip_rear_rad = detail::fast_atan2(vy - b * r, vx);
   const double fy_front_max = std::sqrt(std::max(0.0, front_limit_n * front_limit_n - fx_front * fx_front));
   const double fy_rear_max = std::sqrt(std::max(0.0, rear_limit_n * rear_limit_n - fx_rear * fx_rear));
   const double fy_front =
@@ -120,8 +160,8 @@ vehicle_state vehicle_step(const vehicle_params& p, const road_surface& surface,
   const double fy_rear =
       std::clamp(-p.cornering_stiffness_rear_npr * slip_rear_rad, -fy_rear_max, fy_rear_max);
 
-  const double cos_d = std::cos(steer_rad);
-  const double sin_d = std::sin(steer_rad);
+  const double cos_d = held.cos_d;
+  const double sin_d = held.sin_d;
   const double drag_n = 0.5 * p.air_density_kgpm3 * p.drag_area_m2 * vx * vx;
   const double rolling_n = p.rolling_resistance * weight_n;
   const double fy_total = fx_front * sin_d + fy_front * cos_d + fy_rear;
@@ -129,34 +169,44 @@ vehicle_state vehicle_step(const vehicle_params& p, const road_surface& surface,
 
   // Blend weight: 0 = kinematic bicycle, 1 = dynamic bicycle.
   const double w =
-      std::clamp((vx - p.kinematic_below_mps) / (p.dynamic_above_mps - p.kinematic_below_mps), 0.0, 1.0);
+      std::clamp((vx - p.kinematic_below_mps) * held.inv_blend_span, 0.0, 1.0);
 
   // Velocities (explicit in the forces). vx >= 0: every resisting force stops the car and cannot
   // reverse it.
   const double dvx =
-      (fx_front * cos_d + fx_rear - drag_n - rolling_n) / m + w * (-fy_front * sin_d / m + vy * r);
+      (fx_front * cos_d + fx_rear - drag_n - rolling_n) * held.inv_mass + w * (-fy_front * sin_d * held.inv_mass + vy * r);
   n.vx_mps = std::max(0.0, vx + dt_s * dvx);
-  const double vy_dyn = vy + dt_s * (fy_total / m - vx * r);
-  const double r_dyn = r + dt_s * yaw_moment_nm / p.yaw_inertia_kgm2;
-  const double tan_d = std::tan(steer_rad);
-  const double r_kin = n.vx_mps * tan_d / wheelbase_m;
-  const double vy_kin = n.vx_mps * b * tan_d / wheelbase_m;
+  const double vy_dyn = vy + dt_s * (fy_total * held.inv_mass - vx * r);
+  const double r_dyn = r + dt_s * yaw_moment_nm * held.inv_yaw_inertia;
+  const double tan_d = held.tan_d;
+  const double r_kin = n.vx_mps * tan_d * held.inv_wheelbase;
+  const double vy_kin = n.vx_mps * b * tan_d * held.inv_wheelbase;
   n.vy_mps = w * vy_dyn + (1.0 - w) * vy_kin;
   n.yaw_rate_radps = w * r_dyn + (1.0 - w) * r_kin;
 
   // Pose from the new velocities at the mid-substep heading.
   n.yaw_rad = s.yaw_rad + dt_s * n.yaw_rate_radps;
   const double yaw_mid = 0.5 * (s.yaw_rad + n.yaw_rad);
-  const double cos_y = std::cos(yaw_mid);
-  const double sin_y = std::sin(yaw_mid);
+  const detail::sin_cos_pair yaw_trig = detail::fast_sin_cos(yaw_mid);
+  const double cos_y = yaw_trig.cos;
+  const double sin_y = yaw_trig.sin;
   n.x_m = s.x_m + dt_s * (n.vx_mps * cos_y - n.vy_mps * sin_y);
   n.y_m = s.y_m + dt_s * (n.vx_mps * sin_y + n.vy_mps * cos_y);
-  n.odometer_m = s.odometer_m + dt_s * std::hypot(n.vx_mps, n.vy_mps);
-  n.wheel_rotation_rad = s.wheel_rotation_rad + dt_s * n.vx_mps / p.wheel_radius_m;
+  n.odometer_m = s.odometer_m + dt_s * std::sqrt(n.vx_mps * n.vx_mps + n.vy_mps * n.vy_mps);
+  n.wheel_rotation_rad = s.wheel_rotation_rad + dt_s * n.vx_mps * held.inv_wheel_radius;
 
   // IMU: body-frame acceleration of the centre of gravity.
-  n.accel_long_mps2 = (n.vx_mps - vx) / dt_s - w * vy * r;
-  n.accel_lat_mps2 = w * fy_total / m + (1.0 - w) * n.vx_mps * n.yaw_rate_radps;
+  n.accel_long_mps2 = (n.vx_mps - vx) * inv_dt - w * vy * r;
+  n.accel_lat_mps2 = w * fy_total * held.inv_mass + (1.0 - w) * n.vx_mps * n.yaw_rate_radps;
+}
+
+}  // namespace
+
+vehicle_state vehicle_step(const vehicle_params& p, const road_surface& surface, const vehicle_state& s,
+                           const vehicle_controls& controls, double dt_s) noexcept {
+  if (!(dt_s > 0.0)) return s;
+  vehicle_state n{};
+  substep(p, surface, s, hold(p, controls), dt_s, 1.0 / dt_s, n);
   return n;
 }
 
@@ -165,9 +215,35 @@ vehicle_state vehicle_control_step(const vehicle_params& params, const road_surf
                                    int substeps) noexcept {
   if (substeps < 1) return state;
   const double substep_s = dt_s / static_cast<double>(substeps);
-  vehicle_state s = state;
-  for (int i = 0; i < substeps; ++i) s = vehicle_step(params, surface, s, controls, substep_s);
-  return s;
+  if (!(substep_s > 0.0)) return state;  // as vehicle_step does for each substep
+  const held_controls held = hold(params, controls);
+  const double inv_substep = 1.0 / substep_s;
+  // Ping-pong between two states: substep i reads states[i % 2] and writes the other.
+  vehicle_state states[2] = {state, vehicle_state{}};
+  for (int i = 0; i < substeps; ++i) {
+    substep(params, surface, states[i % 2], held, substep_s, inv_substep, states[(i + 1) % 2]);
+  }
+  return states[substeps % 2];
+}
+
+void vehicle_control_step_pair(const vehicle_params& params_a, vehicle_state& state_a,
+                               const vehicle_controls& controls_a, const vehicle_params& params_b,
+                               vehicle_state& state_b, const vehicle_controls& controls_b,
+                               const road_surface& surface) noexcept {
+  constexpr double substep_s = control_step_s / static_cast<double>(substeps_per_control_step);
+  const double inv_substep = 1.0 / substep_s;
+  const held_controls held_a = hold(params_a, controls_a);
+  const held_controls held_b = hold(params_b, controls_b);
+  // The two cars' substeps alternate in one loop: their dependency chains are independent, so the
+  // processor overlaps them (each substep alone is latency-bound). Same arithmetic as two calls.
+  vehicle_state a[2] = {state_a, vehicle_state{}};
+  vehicle_state b[2] = {state_b, vehicle_state{}};
+  for (int i = 0; i < substeps_per_control_step; ++i) {
+    substep(params_a, surface, a[i % 2], held_a, substep_s, inv_substep, a[(i + 1) % 2]);
+    substep(params_b, surface, b[i % 2], held_b, substep_s, inv_substep, b[(i + 1) % 2]);
+  }
+  state_a = a[substeps_per_control_step % 2];
+  state_b = b[substeps_per_control_step % 2];
 }
 
 }  // namespace cpsdrive::sim

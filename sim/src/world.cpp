@@ -11,6 +11,7 @@
 #include "cpsdrive/sim/sensors.hpp"
 
 #include "cpsdrive/sim/rng.hpp"
+#include "fast_trig.hpp"
 
 namespace cpsdrive::sim {
 
@@ -26,11 +27,21 @@ void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("cpsdrive::sim world: ") + what);
 }
 
+// A box with its heading's cosine and sine, worked out once per test rather than once per axis.
+struct oriented_box {
+  const vehicle_box& box;
+  double c;
+  double s;
+};
+
+oriented_box orient(const vehicle_box& b) noexcept {
+  const detail::sin_cos_pair t = detail::fast_sin_cos(b.yaw_rad);
+  return {b, t.cos, t.sin};
+}
+
 // Half extent of a box along the unit axis (ux, uy).
-double half_extent(const vehicle_box& b, double ux, double uy) noexcept {
-  const double c = std::cos(b.yaw_rad);
-  const double s = std::sin(b.yaw_rad);
-  return 0.5 * b.length_m * std::abs(c * ux + s * uy) + 0.5 * b.width_m * std::abs(-s * ux + c * uy);
+double half_extent(const oriented_box& o, double ux, double uy) noexcept {
+  return 0.5 * o.box.length_m * std::abs(o.c * ux + o.s * uy) + 0.5 * o.box.width_m * std::abs(-o.s * ux + o.c * uy);
 }
 
 // Start gear: the highest gear whose rpm is not below the downshift threshold (1 if none).
@@ -112,14 +123,17 @@ double lane_change_offset_m(double from_m, double to_m, double progress) noexcep
 bool boxes_overlap(const vehicle_box& a, const vehicle_box& b) noexcept {
   const double dx = b.x_m - a.x_m;
   const double dy = b.y_m - a.y_m;
-  const double yaws[2] = {a.yaw_rad, b.yaw_rad};
-  for (double yaw : yaws) {
-    const double c = std::cos(yaw);
-    const double s = std::sin(yaw);
-    const double axes[2][2] = {{c, s}, {-s, c}};
+  // Boxes whose circumscribed circles are apart (with a margin far above rounding) cannot overlap:
+  // the separating-axis test below would find a separating axis, so skip its trigonometry.
+  const double reach = 0.5 * (std::sqrt(a.length_m * a.length_m + a.width_m * a.width_m) +
+                              std::sqrt(b.length_m * b.length_m + b.width_m * b.width_m));
+  if (dx * dx + dy * dy > reach * reach * (1.0 + 1e-6) + 1e-6) return false;
+  const oriented_box boxes[2] = {orient(a), orient(b)};
+  for (const oriented_box& o : boxes) {
+    const double axes[2][2] = {{o.c, o.s}, {-o.s, o.c}};
     for (const auto& u : axes) {
       const double dist = std::abs(dx * u[0] + dy * u[1]);
-      if (dist > half_extent(a, u[0], u[1]) + half_extent(b, u[0], u[1])) return false;
+      if (dist > half_extent(boxes[0], u[0], u[1]) + half_extent(boxes[1], u[0], u[1])) return false;
     }
   }
   return true;
@@ -369,7 +383,8 @@ void world::step(const vehicle_controls& ego_command) {
 
   // Leader: P controller on its target speed, with the target's rate of change as feed-forward, and
   // IDM braking when a car ahead in its lane (a cut-in, or the ego) comes too close.
-  const double v_ref = leader_target_speed_mps();
+  // The target as refresh_derived() stored it: nothing it depends on has changed since.
+  const double v_ref = state_.leader_target_speed_mps;
   const double profile_next = leader_speed_mps(c.leader_profile, seed_, state_.time_s + control_step_s);
   const double look_next = state_.leader_projection.s_m + 0.5 * std::max(state_.leader.vx_mps, 0.0) +
                            std::max(state_.leader.vx_mps, 0.0) * control_step_s;
@@ -409,8 +424,7 @@ void world::step(const vehicle_controls& ego_command) {
   if (c.traffic_lane_changes) plan_traffic_lane_changes();
 
   const road_surface& surface = state_.conditions.effects.surface;
-  state_.ego = vehicle_control_step(c.ego_params, surface, state_.ego, applied);
-  state_.leader = vehicle_control_step(c.leader_params, surface, state_.leader, lc);
+  vehicle_control_step_pair(c.ego_params, state_.ego, applied, c.leader_params, state_.leader, lc, surface);
   for (std::size_t i = 0; i < state_.traffic.size(); ++i) move_traffic(i, traffic_accel_[i]);
   ++state_.step;
   state_.time_s = static_cast<double>(state_.step) * control_step_s;
@@ -426,7 +440,7 @@ double world::sense_ego_speed_mps() {
   // Box-Muller; both uniforms are drawn whatever sigma is, so the stream's use is fixed per call.
   const double u1 = 1.0 - sensor_rng_.next_unit();  // (0, 1]
   const double u2 = sensor_rng_.next_unit();
-  const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(two_pi * u2);
+  const double z = std::sqrt(-2.0 * std::log(u1)) * detail::fast_sin_cos(two_pi * u2).cos;
   return std::max(0.0, state_.ego.vx_mps + state_.conditions.speed_sensor_sigma_mps * z);
 }
 

@@ -139,6 +139,9 @@ class track {
   // (edges are the curves at offset +-half width), or max_range_m when none is hit within range.
   double cast_ray_to_edges(double x_m, double y_m, double angle_rad, double max_range_m) const;
   edge_hit cast_ray_to_edges_hit(double x_m, double y_m, double angle_rad, double max_range_m) const;
+  // The same cast for a ray given by its unit direction (dx, dy) = (cos angle, sin angle), for callers
+  // that already hold the direction (the range beams): no trigonometry.
+  edge_hit cast_ray_dir_to_edges_hit(double x_m, double y_m, double dx, double dy, double max_range_m) const;
 
  private:
   struct Local {

@@ -119,4 +119,11 @@ vehicle_state vehicle_control_step(const vehicle_params& params, const road_surf
                                    double dt_s = control_step_s,
                                    int substeps = substeps_per_control_step) noexcept;
 
+// Two cars on the same surface, one default control step each (control_step_s, substeps_per_control_
+// step): the same results as two vehicle_control_step calls, faster (their substeps interleave).
+void vehicle_control_step_pair(const vehicle_params& params_a, vehicle_state& state_a,
+                               const vehicle_controls& controls_a, const vehicle_params& params_b,
+                               vehicle_state& state_b, const vehicle_controls& controls_b,
+                               const road_surface& surface) noexcept;
+
 }  // namespace cpsdrive::sim
