@@ -1,12 +1,14 @@
 // cpsdrive-sim-bench: control steps per second of the platoon simulator (Google Benchmark).
-// The goal (issue 3): at least 100,000 control steps/s on one core with nine beams and eight
-// vehicles, single and batched. items_per_second below is control steps per second; every
-// benchmark runs on one thread. Scenarios:
-//   BM_world_step        world only (dynamics of ego + leader, IDM/MOBIL traffic, collisions)
-//   BM_env_step          + nine noisy beams, observation, reward (what training pays per step)
-//   BM_env_batch_step/N  N environments stepped in one call (platoon_env_batch), per env step
-//   BM_reference_driver  env step driven by the reference driver (demonstrations, evaluation)
-// Args: number of traffic cars; vehicles = traffic + ego + leader (6 -> 8 vehicles, 8 -> 10).
+// The goal (issue 8): at least 200,000 control steps/s on one core with nine beams and eight
+// vehicles, single and batched (sim/bench/bench_goal.py checks a run; docs/sim-benchmark.md).
+// items_per_second below is control steps per second. Scenarios:
+//   BM_world_step          world only (dynamics of ego + leader, IDM/MOBIL traffic, collisions)
+//   BM_env_step            + nine noisy beams, observation, reward (what training pays per step)
+//   BM_env_batch_step/N/T  N environments stepped in one call (platoon_env_batch) on T threads, per
+//                          env step; CPU time of the calling thread, and /real_time variants (wall
+//                          time, the only fair measure once T > 1) for the thread scaling
+//   BM_reference_driver    env step driven by the reference driver (demonstrations, evaluation)
+// Args of the others: number of traffic cars; vehicles = traffic + ego + leader (6 -> 8, 8 -> 10).
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -64,7 +66,8 @@ void BM_env_step(benchmark::State& state) {
 
 void BM_env_batch_step(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  platoon_env_batch batch{bench_config(6), n};
+  const auto threads = static_cast<std::size_t>(state.range(1));
+  platoon_env_batch batch{bench_config(6), n, threads};
   std::vector<std::uint64_t> seeds(n);
   for (std::size_t i = 0; i < n; ++i) seeds[i] = i + 1;
   std::vector<observation> obs(n);
@@ -103,7 +106,8 @@ void BM_reference_driver(benchmark::State& state) {
 
 BENCHMARK(BM_world_step)->Arg(6)->Arg(8);
 BENCHMARK(BM_env_step)->Arg(6)->Arg(8);
-BENCHMARK(BM_env_batch_step)->Arg(1)->Arg(16)->Arg(64);
+BENCHMARK(BM_env_batch_step)->Args({1, 1})->Args({16, 1})->Args({64, 1});
+BENCHMARK(BM_env_batch_step)->Args({64, 1})->Args({64, 2})->UseRealTime();
 BENCHMARK(BM_reference_driver)->Arg(6);
 
 }  // namespace

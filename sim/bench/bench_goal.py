@@ -2,20 +2,22 @@
 """Checks one cpsdrive-sim-bench run (Google Benchmark JSON, a file or stdin) against the
 simulator's speed goal: at least GOAL control steps per second on one core (CPU time) for the
 single environment and the batched environments, nine beams and eight vehicles. Prints a table;
-exits 1 below the goal, 2 on unreadable input.
+exits 1 below the goal, 2 on unreadable input. A benchmark command for the docs
+(docs/sim-benchmark.md), not a test: its figures depend on the machine. CTest only feeds it
+hand-written samples (tests/sim/bench_tests.cmake).
 
-  cpsdrive-sim-bench --benchmark_format=json | bench_goal.py [--goal=100000]
-  bench_goal.py --run=path/to/cpsdrive-sim-bench   (runs the two checked benchmarks briefly; CTest)
+  cpsdrive-sim-bench --benchmark_format=json | bench_goal.py [--goal=200000]
+  bench_goal.py --run=path/to/cpsdrive-sim-bench   (runs the two checked benchmarks briefly)
 """
 import json
 import subprocess
 import sys
 
-CHECKED = ["BM_env_step/6", "BM_env_batch_step/64"]
+CHECKED = ["BM_env_step/6", "BM_env_batch_step/64/1"]
 
 
 def main(argv):
-    goal = 100_000.0
+    goal = 200_000.0
     args = list(argv[1:])
     if args and args[0].startswith("--goal="):
         goal = float(args.pop(0).split("=", 1)[1])

@@ -30,6 +30,7 @@ struct sin_cos_pair {
 
 inline sin_cos_pair fast_sin_cos(double x) noexcept {
   if (!(std::abs(x) <= fast_trig_max_abs_rad)) return {std::sin(x), std::cos(x)};
+  if (std::abs(x) < 0x1p-27) return {x, 1.0};  // sin x = x, cos x = 1 to double precision (keeps -0)
   constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
   constexpr double pio2_1 = 0x1.921fb54400000p+0;  // pi/2 = pio2_1 + pio2_2 + pio2_3
   constexpr double pio2_2 = 0x1.0b4611a600000p-34;

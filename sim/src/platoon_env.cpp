@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 
+#include "worker_pool.hpp"
+
 namespace cpsdrive::sim {
 
 namespace {
@@ -157,9 +159,19 @@ step_result platoon_env::step_controls(const vehicle_controls& controls) {
   return r;
 }
 
-platoon_env_batch::platoon_env_batch(const env_config& config, std::size_t count) {
+platoon_env_batch::platoon_env_batch(const env_config& config, std::size_t count, std::size_t threads) {
   envs_.reserve(count);
   for (std::size_t i = 0; i < count; ++i) envs_.emplace_back(config);
+  const std::size_t t = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(count, 1));
+  if (t > 1) pool_ = std::make_unique<detail::worker_pool>(t);
+}
+
+platoon_env_batch::~platoon_env_batch() = default;
+platoon_env_batch::platoon_env_batch(platoon_env_batch&&) noexcept = default;
+platoon_env_batch& platoon_env_batch::operator=(platoon_env_batch&&) noexcept = default;
+
+std::size_t platoon_env_batch::threads() const {
+  return pool_ ? pool_->tasks() : 1;
 }
 
 void platoon_env_batch::reset(std::span<const std::uint64_t> seeds, std::span<observation> out) {
@@ -169,11 +181,48 @@ void platoon_env_batch::reset(std::span<const std::uint64_t> seeds, std::span<ob
   for (std::size_t i = 0; i < envs_.size(); ++i) out[i] = envs_[i].reset(seeds[i]);
 }
 
+namespace {
+
+struct batch_step_job {
+  std::span<platoon_env> envs;
+  std::span<const int> actions;
+  std::span<step_result> out;
+  std::size_t blocks;
+};
+
+// Block `task` of `blocks` contiguous, nearly equal blocks: the same split for every call.
+void step_block(void* context, std::size_t task) {
+  const auto& job = *static_cast<const batch_step_job*>(context);
+  const std::size_t n = job.envs.size();
+  const std::size_t begin = n * task / job.blocks;
+  const std::size_t end = n * (task + 1) / job.blocks;
+  for (std::size_t i = begin; i < end; ++i) job.out[i] = job.envs[i].step(job.actions[i]);
+}
+
+}  // namespace
+
 void platoon_env_batch::step(std::span<const int> actions, std::span<step_result> out) {
   if (actions.size() != envs_.size() || out.size() != envs_.size()) {
     throw std::invalid_argument("cpsdrive::sim platoon_env_batch: actions/out size != batch size");
   }
-  for (std::size_t i = 0; i < envs_.size(); ++i) out[i] = envs_[i].step(actions[i]);
+  // Checked up front, so that a bad request steps no env at all (rather than some blocks).
+  for (std::size_t i = 0; i < envs_.size(); ++i) {
+    if (actions[i] < 0 || actions[i] >= env_action_count) {
+      throw std::invalid_argument("cpsdrive::sim platoon_env_batch: action " + std::to_string(actions[i]) +
+                                  " of env " + std::to_string(i) + " outside 0.." +
+                                  std::to_string(env_action_count - 1));
+    }
+    if (envs_[i].done()) {
+      throw std::logic_error("cpsdrive::sim platoon_env_batch: env " + std::to_string(i) +
+                             "'s episode is over, reset it first");
+    }
+  }
+  batch_step_job job{envs_, actions, out, threads()};
+  if (pool_) {
+    pool_->run(&step_block, &job);
+  } else {
+    step_block(&job, 0);
+  }
 }
 
 }  // namespace cpsdrive::sim

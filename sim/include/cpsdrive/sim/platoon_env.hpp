@@ -19,6 +19,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -108,22 +109,35 @@ class platoon_env {
   bool done_ = false;
 };
 
-// N independent environments stepped in a simple loop (env i gets actions[i]).
+namespace detail {
+class worker_pool;
+}
+
+// N independent environments (env i gets actions[i]), stepped on `threads` threads: the envs are
+// split into that many contiguous blocks, one per thread (the calling thread takes the first). Each
+// env is stepped exactly as alone, so the results are the same, bit for bit, whatever the thread
+// count. threads is clamped to [1, count].
 class platoon_env_batch {
  public:
-  platoon_env_batch(const env_config& config, std::size_t count);
+  platoon_env_batch(const env_config& config, std::size_t count, std::size_t threads = 1);
+  ~platoon_env_batch();
+  platoon_env_batch(platoon_env_batch&&) noexcept;
+  platoon_env_batch& operator=(platoon_env_batch&&) noexcept;
 
   std::size_t size() const { return envs_.size(); }
+  std::size_t threads() const;
   platoon_env& env(std::size_t i) { return envs_.at(i); }
   const platoon_env& env(std::size_t i) const { return envs_.at(i); }
 
   // seeds.size() and out.size() must equal size() (std::invalid_argument otherwise).
   void reset(std::span<const std::uint64_t> seeds, std::span<observation> out);
-  // actions.size() and out.size() must equal size(); no heap allocation.
+  // actions.size() and out.size() must equal size(); no heap allocation. Checked before any env steps:
+  // every action in 0..8 (std::invalid_argument) and no env whose episode is over (std::logic_error).
   void step(std::span<const int> actions, std::span<step_result> out);
 
  private:
   std::vector<platoon_env> envs_;
+  std::unique_ptr<detail::worker_pool> pool_;  // null when stepping on the calling thread only
 };
 
 }  // namespace cpsdrive::sim
