@@ -19,7 +19,13 @@ double forward_speed(double speed_mps) {
 }
 
 double free_term(const idm_params& p, double v) {
-  return 1.0 - std::pow(v / p.desired_speed_mps, p.delta);
+  const double x = v / p.desired_speed_mps;
+  // The usual exponent 4 as two squarings: std::pow is one of the costlier calls of a world step.
+  if (p.delta == 4.0) {
+    const double x2 = x * x;
+    return 1.0 - x2 * x2;
+  }
+  return 1.0 - std::pow(x, p.delta);
 }
 
 double clamp_accel(const idm_params& p, double accel_mps2) {

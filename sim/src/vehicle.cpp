@@ -87,9 +87,10 @@ held_controls hold(const vehicle_params& p, const vehicle_controls& controls) no
   h.throttle = clamp_finite(controls.throttle, 0.0, 1.0);
   h.brake = clamp_finite(controls.brake, 0.0, 1.0);
   h.steer_rad = clamp_finite(controls.steer, -1.0, 1.0) * p.max_steer_rad;
-  h.cos_d = std::cos(h.steer_rad);
-  h.sin_d = std::sin(h.steer_rad);
-  h.tan_d = std::tan(h.steer_rad);
+  const detail::sin_cos_pair steer = detail::fast_sin_cos(h.steer_rad);
+  h.cos_d = steer.cos;
+  h.sin_d = steer.sin;
+  h.tan_d = steer.sin / steer.cos;  // tan to a few ulp, without a third library call
   h.inv_mass = 1.0 / p.mass_kg;
   h.inv_wheelbase = 1.0 / (p.cg_to_front_axle_m + p.cg_to_rear_axle_m);
   h.inv_yaw_inertia = 1.0 / p.yaw_inertia_kgm2;

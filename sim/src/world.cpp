@@ -90,8 +90,9 @@ void accel_to_pedals(const vehicle_params& p, const vehicle_state& state, double
 
 double lane_keeping_steer(const track& road, const vehicle_params& p, const stanley_params& gains,
                           const vehicle_state& state, double lane_offset_m, std::size_t& hint) {
-  const double fx = state.x_m + p.cg_to_front_axle_m * std::cos(state.yaw_rad);
-  const double fy = state.y_m + p.cg_to_front_axle_m * std::sin(state.yaw_rad);
+  const detail::sin_cos_pair yaw = detail::fast_sin_cos(state.yaw_rad);
+  const double fx = state.x_m + p.cg_to_front_axle_m * yaw.cos;
+  const double fy = state.y_m + p.cg_to_front_axle_m * yaw.sin;
   const track_projection proj = road.project(fx, fy, hint);
   hint = proj.segment;
   const double cross_track_m = lane_offset_m - proj.offset_m;  // > 0: the lane is to the car's left
