@@ -307,9 +307,13 @@ edge_hit track::cast_ray_dir_to_edges_hit(double x_m, double y_m, double dx, dou
         if (std::abs(denom) < 1e-12 * seg.length_m) continue;  // parallel
         const double wx = ax - x_m;
         const double wy = ay - y_m;
+        // sigma in [0, 1] tested on its numerator (sign-adjusted), so most misses need no division.
+        const double sigma_num = cross(wx, wy, dx, dy);
+        if (denom > 0.0 ? (sigma_num < 0.0 || sigma_num > denom) : (sigma_num > 0.0 || sigma_num < denom)) {
+          continue;
+        }
         const double t = cross(wx, wy, ex, ey) / denom;
-        const double sigma = cross(wx, wy, dx, dy) / denom;
-        if (t > ray_min_m && t < hit.distance_m && sigma >= 0.0 && sigma <= 1.0) hit = {t, edge, i};
+        if (t > ray_min_m && t < hit.distance_m) hit = {t, edge, i};
         continue;
       }
       // Ray against the edge circle (centre c, radius re), then keep roots whose polar angle is on the arc.
