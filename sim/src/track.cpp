@@ -28,6 +28,11 @@ double wrap_pi(double a) {
   return a;
 }
 
+// wrap_pi(a), skipping remainder() when a is already in (-pi, pi] (then wrap_pi returns a itself).
+double wrapped_heading(double a) {
+  return a > -pi && a <= pi ? a : wrap_pi(a);
+}
+
 double cross(double ax, double ay, double bx, double by) {
   return ax * by - ay * bx;
 }
@@ -138,6 +143,8 @@ track::track(track_spec spec) : spec_(std::move(spec)) {
 }
 
 double track::wrap_s(double s_m) const {
+  // |s| < length (the usual case): fmod would return s itself, so skip it; same result.
+  if (s_m >= 0.0 && s_m < length_m_) return s_m;
   double s = std::fmod(s_m, length_m_);
   if (s < 0.0) s += length_m_;
   if (s >= length_m_) s = 0.0;  // fmod of a tiny negative number plus length can round up to length
@@ -156,7 +163,7 @@ pose2 track::pose_at(double s_m, double offset_m) const {
   const double s = wrap_s(s_m);
   const std::size_t i = segment_at(s);
   pose2 p = segment_pose(segments_[i], s - segments_[i].start_s_m, offset_m);
-  p.heading_rad = wrap_pi(p.heading_rad);
+  p.heading_rad = wrapped_heading(p.heading_rad);
   return p;
 }
 
@@ -214,7 +221,7 @@ track_projection track::make_projection(std::size_t index, double u_m, double of
     p.segment = 0;
   }
   p.offset_m = offset_m;
-  p.heading_rad = wrap_pi(seg.start.heading_rad + seg.curvature_per_m * u);
+  p.heading_rad = wrapped_heading(seg.start.heading_rad + seg.curvature_per_m * u);
   p.curvature_per_m = segments_[p.segment].curvature_per_m;
   return p;
 }

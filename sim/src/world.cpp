@@ -196,7 +196,10 @@ idm_params world::traffic_idm_for(const traffic_car& t) const {
 // The leader's target: the profile scaled by the weather, capped by the advisory half a second ahead
 // of the leader (its pedals lag the target by about that much).
 double world::leader_target_speed_mps() const {
-  const double profile = leader_speed_mps(config_.leader_profile, seed_, state_.time_s);
+  // step() worked out the profile at this time already (same function, same time: same value).
+  const double profile = state_.time_s == next_profile_time_s_
+                             ? next_profile_mps_
+                             : leader_speed_mps(config_.leader_profile, seed_, state_.time_s);
   const double look_s = state_.leader_projection.s_m + 0.5 * std::max(state_.leader.vx_mps, 0.0);
   return std::min(profile * state_.conditions.effects.speed_factor, speed_advisory().at(look_s));
 }
@@ -205,6 +208,7 @@ void world::reset(std::uint64_t seed) {
   seed_ = seed;
   const world_config& c = config_;
   state_ = world_state{};
+  next_profile_time_s_ = -1.0;  // no cached profile: times are >= 0
   state_.conditions = resolve_conditions(c.conditions, seed);
   const double lane_offset = road_.lane_center_offset_m(c.ego_lane);
   const double leader_s = c.ego_start_s_m + c.leader_gap_m + c.car_length_m;
@@ -386,7 +390,10 @@ void world::step(const vehicle_controls& ego_command) {
   // IDM braking when a car ahead in its lane (a cut-in, or the ego) comes too close.
   // The target as refresh_derived() stored it: nothing it depends on has changed since.
   const double v_ref = state_.leader_target_speed_mps;
-  const double profile_next = leader_speed_mps(c.leader_profile, seed_, state_.time_s + control_step_s);
+  // The profile at the next step's time, as that step will compute its time (kept for it).
+  next_profile_time_s_ = static_cast<double>(state_.step + 1) * control_step_s;
+  next_profile_mps_ = leader_speed_mps(c.leader_profile, seed_, next_profile_time_s_);
+  const double profile_next = next_profile_mps_;
   const double look_next = state_.leader_projection.s_m + 0.5 * std::max(state_.leader.vx_mps, 0.0) +
                            std::max(state_.leader.vx_mps, 0.0) * control_step_s;
   const double v_ref_next =

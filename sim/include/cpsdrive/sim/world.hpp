@@ -212,6 +212,10 @@ class world {
   world_state state_{};
   std::array<curve_speed_limit, weather_count> advisories_{};
   std::size_t leader_front_hint_ = track::no_hint;
+  // leader_speed_mps at next_profile_time_s_ (the next step's time), computed by step() for its
+  // feed-forward and reused by the target speed after it.
+  double next_profile_time_s_ = -1.0;
+  double next_profile_mps_ = 0.0;
   std::vector<vehicle_box> boxes_;
   std::vector<car_slot> slots_;
   std::vector<double> traffic_accel_;    // scratch, sized at reset
