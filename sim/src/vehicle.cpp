@@ -26,12 +26,17 @@ double gear_ratio(const vehicle_params& params, int gear) noexcept {
   return params.gear_ratios[static_cast<std::size_t>(gear - 1)];
 }
 
+// engine_rpm_at with the wheel speed given (vx / wheel radius, worked out once per substep).
+double engine_rpm_of(const vehicle_params& params, int gear, double wheel_radps) noexcept {
+  return wheel_radps * gear_ratio(params, gear) * params.final_drive_ratio * rpm_per_radps;
+}
+
 int select_gear(const vehicle_params& params, const vehicle_state& state, const vehicle_controls& controls,
-                double vx_mps) noexcept {
+                double wheel_radps) noexcept {
   if (controls.shifting == gear_mode::manual)
     return std::clamp(controls.gear_request, 0, vehicle_forward_gears);
   int gear = std::clamp(state.gear, 1, vehicle_forward_gears);
-  const double rpm = engine_rpm_at(params, gear, vx_mps);
+  const double rpm = engine_rpm_of(params, gear, wheel_radps);
   if (rpm > params.upshift_rpm && gear < vehicle_forward_gears) {
     ++gear;
   } else if (rpm < params.downshift_rpm && gear > 1) {
@@ -79,6 +84,7 @@ struct held_controls {
   double inv_yaw_inertia;
   double inv_wheel_radius;
   double inv_blend_span;  // 1 / (dynamic_above - kinematic_below)
+  double inv_weight;      // 1 / (m g)
 };
 
 held_controls hold(const vehicle_params& p, const vehicle_controls& controls) noexcept {
@@ -96,6 +102,7 @@ held_controls hold(const vehicle_params& p, const vehicle_controls& controls) no
   h.inv_yaw_inertia = 1.0 / p.yaw_inertia_kgm2;
   h.inv_wheel_radius = 1.0 / p.wheel_radius_m;
   h.inv_blend_span = 1.0 / (p.dynamic_above_mps - p.kinematic_below_mps);
+  h.inv_weight = 1.0 / (p.mass_kg * standard_gravity_mps2);
   return h;
 }
 
@@ -120,11 +127,12 @@ void substep(const vehicle_params& p, const road_surface& surface, const vehicle
 
   // Powertrain: rpm from the wheels, clamped to idle..redline for the torque lookup; fuel cut at
   // the redline. No engine braking; neutral idles.
-  n.gear = select_gear(p, s, controls, vx);
+  const double wheel_radps = vx * held.inv_wheel_radius;
+  n.gear = select_gear(p, s, controls, wheel_radps);
   const double ratio = gear_ratio(p, n.gear);
   double drive_force_n = 0.0;
   if (ratio > 0.0) {
-    const double wheel_rpm_of_engine = engine_rpm_at(p, n.gear, vx);
+    const double wheel_rpm_of_engine = engine_rpm_of(p, n.gear, wheel_radps);
     n.engine_rpm = std::clamp(wheel_rpm_of_engine, p.idle_rpm, p.redline_rpm);
     if (wheel_rpm_of_engine < p.redline_rpm) {
       const double engine_nm = throttle * engine_torque_nm(p, n.engine_rpm);
@@ -145,7 +153,7 @@ void substep(const vehicle_params& p, const road_surface& surface, const vehicle
   // Brakes split in proportion to the axle loads (ideal balance), each axle force limited by friction
   // (a locked axle: no ABS).
   const double brake_n = brake * p.max_brake_force_n;
-  const double front_brake_n = weight_n > 0.0 ? brake_n * front_load_n / weight_n : 0.0;
+  const double front_brake_n = weight_n > 0.0 ? brake_n * front_load_n * held.inv_weight : 0.0;
   const double rear_brake_n = brake_n - front_brake_n;
   const double fx_front = std::clamp(drive_force_n - front_brake_n, -front_limit_n, front_limit_n);
   const double fx_rear = std::clamp(-rear_brake_n, -rear_limit_n, rear_limit_n);
