@@ -162,6 +162,9 @@ def main():
     rows = []
     with tempfile.TemporaryDirectory(prefix="cpsdrive-torcs-") as home:
         try:
+            # The first race in a new HOME also copies TORCS' set-up into it: keep that out of the
+            # short race, or the short/long difference would come out too small.
+            torcs_race(args.torcs, home, args.track, args.category, args.robot, 1, 1)
             for k in range(args.rounds):
                 t1_cpu, t1_wall, d1 = torcs_rate(args.torcs, home, args, 1)
                 c_cpu, c_wall = cpsdrive_rate(args.bench, args.min_time)

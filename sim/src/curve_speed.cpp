@@ -67,7 +67,8 @@ curve_speed_limit::curve_speed_limit(const track& road, const curve_speed_params
 
 double curve_speed_limit::at(double s_m) const noexcept {
   if (speed_mps_.empty()) return std::numeric_limits<double>::infinity();
-  double s = std::fmod(s_m, lap_m_);
+  // fmod returns s itself for |s| < lap (nearly every call): skip it there; same result.
+  double s = s_m > -lap_m_ && s_m < lap_m_ ? s_m : std::fmod(s_m, lap_m_);
   if (s < 0.0) s += lap_m_;
   const double u = s / spacing_m_;
   const auto i = std::min(static_cast<std::size_t>(u), speed_mps_.size() - 1);

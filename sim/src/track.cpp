@@ -145,7 +145,7 @@ track::track(track_spec spec) : spec_(std::move(spec)) {
 double track::wrap_s(double s_m) const {
   // |s| < length (the usual case): fmod would return s itself, so skip it; same result.
   if (s_m >= 0.0 && s_m < length_m_) return s_m;
-  double s = std::fmod(s_m, length_m_);
+  double s = s_m > -length_m_ && s_m < 0.0 ? s_m : std::fmod(s_m, length_m_);
   if (s < 0.0) s += length_m_;
   if (s >= length_m_) s = 0.0;  // fmod of a tiny negative number plus length can round up to length
   return s;
