@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "fast_trig.hpp"
+#include "fast_trig_pair.hpp"
 
 namespace cpsdrive::sim {
 namespace {
@@ -106,17 +107,37 @@ held_controls hold(const vehicle_params& p, const vehicle_controls& controls) no
   return h;
 }
 
+// Powertrain of a substep: sets n.gear and n.engine_rpm and returns the drive force at the front
+// axle. rpm from the wheels, clamped to idle..redline for the torque lookup; fuel cut at the redline.
+// No engine braking; neutral idles.
+double powertrain(const vehicle_params& p, const vehicle_state& s, const held_controls& held, double vx,
+                  vehicle_state& n) noexcept {
+  const double wheel_radps = vx * held.inv_wheel_radius;
+  n.gear = select_gear(p, s, *held.controls, wheel_radps);
+  const double ratio = gear_ratio(p, n.gear);
+  double drive_force_n = 0.0;
+  if (ratio > 0.0) {
+    const double wheel_rpm_of_engine = engine_rpm_of(p, n.gear, wheel_radps);
+    n.engine_rpm = std::clamp(wheel_rpm_of_engine, p.idle_rpm, p.redline_rpm);
+    if (wheel_rpm_of_engine < p.redline_rpm) {
+      const double engine_nm = held.throttle * engine_torque_nm(p, n.engine_rpm);
+      drive_force_n = engine_nm * ratio * p.final_drive_ratio * p.driveline_efficiency * held.inv_wheel_radius;
+    }
+  } else {
+    n.engine_rpm = p.idle_rpm;
+  }
+  return drive_force_n;
+}
+
 // Writes the state after one substep into n (every field; n and s are distinct objects, so the
 // 100-byte state is not copied per substep).
 void substep(const vehicle_params& p, const road_surface& surface, const vehicle_state& s,
              const held_controls& held, double dt_s, double inv_dt, vehicle_state& n) noexcept {
-  const vehicle_controls& controls = *held.controls;
   constexpr double g = standard_gravity_mps2;
   const double m = p.mass_kg;
   const double a = p.cg_to_front_axle_m;
   const double b = p.cg_to_rear_axle_m;
   const double mu = clamp_finite(surface.mu, 0.0, 10.0);
-  const double throttle = held.throttle;
   const double brake = held.brake;
   const double steer_rad = held.steer_rad;
   const double vx = std::max(s.vx_mps, 0.0);
@@ -125,22 +146,7 @@ void substep(const vehicle_params& p, const road_surface& surface, const vehicle
 
   n.steer_rad = steer_rad;
 
-  // Powertrain: rpm from the wheels, clamped to idle..redline for the torque lookup; fuel cut at
-  // the redline. No engine braking; neutral idles.
-  const double wheel_radps = vx * held.inv_wheel_radius;
-  n.gear = select_gear(p, s, controls, wheel_radps);
-  const double ratio = gear_ratio(p, n.gear);
-  double drive_force_n = 0.0;
-  if (ratio > 0.0) {
-    const double wheel_rpm_of_engine = engine_rpm_of(p, n.gear, wheel_radps);
-    n.engine_rpm = std::clamp(wheel_rpm_of_engine, p.idle_rpm, p.redline_rpm);
-    if (wheel_rpm_of_engine < p.redline_rpm) {
-      const double engine_nm = throttle * engine_torque_nm(p, n.engine_rpm);
-      drive_force_n = engine_nm * ratio * p.final_drive_ratio * p.driveline_efficiency * held.inv_wheel_radius;
-    }
-  } else {
-    n.engine_rpm = p.idle_rpm;
-  }
+  const double drive_force_n = powertrain(p, s, held, vx, n);
 
   // Axle loads with longitudinal load transfer from the last substep's acceleration.
   const double weight_n = m * g;
@@ -209,6 +215,161 @@ void substep(const vehicle_params& p, const road_surface& surface, const vehicle
   n.accel_lat_mps2 = w * fy_total * held.inv_mass + (1.0 - w) * n.vx_mps * n.yaw_rate_radps;
 }
 
+
+#if defined(__SSE2__)
+// Two cars' substeps in the two lanes of SSE2 registers: substep() transcribed operation by
+// operation (packed IEEE arithmetic is the scalar arithmetic, per lane), so each car gets the same bits
+// as from substep(); the powertrain's branches and table look-ups stay scalar per car.
+class substep_pair {
+ public:
+  substep_pair(const vehicle_params& pa, const held_controls& ha, const vehicle_params& pb,
+               const held_controls& hb, const road_surface& surface, double dt_s, double inv_dt) noexcept
+      : pa_(pa), pb_(pb), ha_(ha), hb_(hb) {
+    const auto both = [](double x, double y) { return _mm_set_pd(y, x); };  // lane 0 = car a
+    m_ = both(pa.mass_kg, pb.mass_kg);
+    a_ = both(pa.cg_to_front_axle_m, pb.cg_to_front_axle_m);
+    b_ = both(pa.cg_to_rear_axle_m, pb.cg_to_rear_axle_m);
+    h_ = both(pa.cg_height_m, pb.cg_height_m);
+    max_brake_ = both(pa.max_brake_force_n, pb.max_brake_force_n);
+    neg_cf_ = both(-pa.cornering_stiffness_front_npr, -pb.cornering_stiffness_front_npr);
+    neg_cr_ = both(-pa.cornering_stiffness_rear_npr, -pb.cornering_stiffness_rear_npr);
+    drag_k_ = both(0.5 * pa.air_density_kgpm3 * pa.drag_area_m2, 0.5 * pb.air_density_kgpm3 * pb.drag_area_m2);
+    crr_ = both(pa.rolling_resistance, pb.rolling_resistance);
+    kin_below_ = both(pa.kinematic_below_mps, pb.kinematic_below_mps);
+    brake_ = both(ha.brake, hb.brake);
+    steer_ = both(ha.steer_rad, hb.steer_rad);
+    cos_d_ = both(ha.cos_d, hb.cos_d);
+    sin_d_ = both(ha.sin_d, hb.sin_d);
+    tan_d_ = both(ha.tan_d, hb.tan_d);
+    inv_mass_ = both(ha.inv_mass, hb.inv_mass);
+    inv_wheelbase_ = both(ha.inv_wheelbase, hb.inv_wheelbase);
+    inv_inertia_ = both(ha.inv_yaw_inertia, hb.inv_yaw_inertia);
+    inv_radius_ = both(ha.inv_wheel_radius, hb.inv_wheel_radius);
+    inv_blend_ = both(ha.inv_blend_span, hb.inv_blend_span);
+    inv_weight_ = both(ha.inv_weight, hb.inv_weight);
+    mu_ = _mm_set1_pd(clamp_finite(surface.mu, 0.0, 10.0));
+    dt_ = _mm_set1_pd(dt_s);
+    inv_dt_ = _mm_set1_pd(inv_dt);
+  }
+
+  void step(const vehicle_state& sa, const vehicle_state& sb, vehicle_state& na, vehicle_state& nb) const noexcept;
+
+ private:
+  // std::max(x, y) and std::clamp(v, lo, hi), with their exact semantics (NaN and signed zeros).
+  static __m128d max_of(__m128d x, __m128d y) noexcept { return detail::select_pd(_mm_cmplt_pd(x, y), y, x); }
+  static __m128d clamp_of(__m128d v, __m128d lo, __m128d hi) noexcept {
+    return detail::select_pd(_mm_cmplt_pd(v, lo), lo, detail::select_pd(_mm_cmplt_pd(hi, v), hi, v));
+  }
+  static __m128d neg(__m128d x) noexcept { return _mm_xor_pd(x, _mm_set1_pd(-0.0)); }
+  static void store(__m128d v, double& lane0, double& lane1) noexcept {
+    alignas(16) double out[2];
+    _mm_store_pd(out, v);
+    lane0 = out[0];
+    lane1 = out[1];
+  }
+
+  const vehicle_params& pa_;
+  const vehicle_params& pb_;
+  const held_controls& ha_;
+  const held_controls& hb_;
+  __m128d m_, a_, b_, h_, max_brake_, neg_cf_, neg_cr_, drag_k_, crr_, kin_below_;
+  __m128d brake_, steer_, cos_d_, sin_d_, tan_d_;
+  __m128d inv_mass_, inv_wheelbase_, inv_inertia_, inv_radius_, inv_blend_, inv_weight_;
+  __m128d mu_, dt_, inv_dt_;
+};
+
+void substep_pair::step(const vehicle_state& sa, const vehicle_state& sb, vehicle_state& na,
+                        vehicle_state& nb) const noexcept {
+  using namespace detail;
+  const __m128d zero = _mm_setzero_pd();
+  const __m128d one = _mm_set1_pd(1.0);
+  const __m128d g = _mm_set1_pd(standard_gravity_mps2);
+  const __m128d vx = max_of(_mm_set_pd(sb.vx_mps, sa.vx_mps), zero);
+  const __m128d vy = _mm_set_pd(sb.vy_mps, sa.vy_mps);
+  const __m128d r = _mm_set_pd(sb.yaw_rate_radps, sa.yaw_rate_radps);
+  na.steer_rad = ha_.steer_rad;
+  nb.steer_rad = hb_.steer_rad;
+  alignas(16) double vx_lanes[2];
+  _mm_store_pd(vx_lanes, vx);
+  const __m128d drive = _mm_set_pd(powertrain(pb_, sb, hb_, vx_lanes[1], nb), powertrain(pa_, sa, ha_, vx_lanes[0], na));
+
+  const __m128d weight = _mm_mul_pd(m_, g);
+  const __m128d accel_long = _mm_set_pd(sb.accel_long_mps2, sa.accel_long_mps2);
+  const __m128d front_load = clamp_of(
+      _mm_mul_pd(_mm_mul_pd(m_, _mm_sub_pd(_mm_mul_pd(g, b_), _mm_mul_pd(accel_long, h_))), inv_wheelbase_), zero,
+      weight);
+  const __m128d rear_load = _mm_sub_pd(weight, front_load);
+  const __m128d front_limit = _mm_mul_pd(mu_, front_load);
+  const __m128d rear_limit = _mm_mul_pd(mu_, rear_load);
+  const __m128d brake_n = _mm_mul_pd(brake_, max_brake_);
+  const __m128d front_brake =
+      select_pd(_mm_cmpgt_pd(weight, zero), _mm_mul_pd(_mm_mul_pd(brake_n, front_load), inv_weight_), zero);
+  const __m128d rear_brake = _mm_sub_pd(brake_n, front_brake);
+  const __m128d fx_front = clamp_of(_mm_sub_pd(drive, front_brake), neg(front_limit), front_limit);
+  const __m128d fx_rear = clamp_of(neg(rear_brake), neg(rear_limit), rear_limit);
+
+  const __m128d slip_front = _mm_sub_pd(fast_atan2_pd(_mm_add_pd(vy, _mm_mul_pd(a_, r)), vx), steer_);
+  const __m128d slip_rear = fast_atan2_pd(_mm_sub_pd(vy, _mm_mul_pd(b_, r)), vx);
+  const __m128d fy_front_max = _mm_sqrt_pd(
+      max_of(zero, _mm_sub_pd(_mm_mul_pd(front_limit, front_limit), _mm_mul_pd(fx_front, fx_front))));
+  const __m128d fy_rear_max =
+      _mm_sqrt_pd(max_of(zero, _mm_sub_pd(_mm_mul_pd(rear_limit, rear_limit), _mm_mul_pd(fx_rear, fx_rear))));
+  const __m128d fy_front = clamp_of(_mm_mul_pd(neg_cf_, slip_front), neg(fy_front_max), fy_front_max);
+  const __m128d fy_rear = clamp_of(_mm_mul_pd(neg_cr_, slip_rear), neg(fy_rear_max), fy_rear_max);
+
+  const __m128d drag = _mm_mul_pd(_mm_mul_pd(drag_k_, vx), vx);
+  const __m128d rolling = _mm_mul_pd(crr_, weight);
+  const __m128d front_lateral = _mm_add_pd(_mm_mul_pd(fx_front, sin_d_), _mm_mul_pd(fy_front, cos_d_));
+  const __m128d fy_total = _mm_add_pd(front_lateral, fy_rear);
+  const __m128d yaw_moment = _mm_sub_pd(_mm_mul_pd(a_, front_lateral), _mm_mul_pd(b_, fy_rear));
+  const __m128d w = clamp_of(_mm_mul_pd(_mm_sub_pd(vx, kin_below_), inv_blend_), zero, one);
+
+  const __m128d longitudinal = _mm_sub_pd(
+      _mm_sub_pd(_mm_add_pd(_mm_mul_pd(fx_front, cos_d_), fx_rear), drag), rolling);
+  const __m128d dvx = _mm_add_pd(
+      _mm_mul_pd(longitudinal, inv_mass_),
+      _mm_mul_pd(w, _mm_add_pd(_mm_mul_pd(_mm_mul_pd(neg(fy_front), sin_d_), inv_mass_), _mm_mul_pd(vy, r))));
+  const __m128d vx_new = max_of(zero, _mm_add_pd(vx, _mm_mul_pd(dt_, dvx)));
+  const __m128d vy_dyn =
+      _mm_add_pd(vy, _mm_mul_pd(dt_, _mm_sub_pd(_mm_mul_pd(fy_total, inv_mass_), _mm_mul_pd(vx, r))));
+  const __m128d r_dyn = _mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(dt_, yaw_moment), inv_inertia_));
+  const __m128d r_kin = _mm_mul_pd(_mm_mul_pd(vx_new, tan_d_), inv_wheelbase_);
+  const __m128d vy_kin = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(vx_new, b_), tan_d_), inv_wheelbase_);
+  const __m128d one_minus_w = _mm_sub_pd(one, w);
+  const __m128d vy_new = _mm_add_pd(_mm_mul_pd(w, vy_dyn), _mm_mul_pd(one_minus_w, vy_kin));
+  const __m128d r_new = _mm_add_pd(_mm_mul_pd(w, r_dyn), _mm_mul_pd(one_minus_w, r_kin));
+
+  const __m128d yaw = _mm_set_pd(sb.yaw_rad, sa.yaw_rad);
+  const __m128d yaw_new = _mm_add_pd(yaw, _mm_mul_pd(dt_, r_new));
+  const sin_cos_pd yaw_trig = fast_sin_cos_pd(_mm_mul_pd(_mm_set1_pd(0.5), _mm_add_pd(yaw, yaw_new)));
+  const __m128d x_new = _mm_add_pd(
+      _mm_set_pd(sb.x_m, sa.x_m),
+      _mm_mul_pd(dt_, _mm_sub_pd(_mm_mul_pd(vx_new, yaw_trig.cos), _mm_mul_pd(vy_new, yaw_trig.sin))));
+  const __m128d y_new = _mm_add_pd(
+      _mm_set_pd(sb.y_m, sa.y_m),
+      _mm_mul_pd(dt_, _mm_add_pd(_mm_mul_pd(vx_new, yaw_trig.sin), _mm_mul_pd(vy_new, yaw_trig.cos))));
+  const __m128d odometer = _mm_add_pd(
+      _mm_set_pd(sb.odometer_m, sa.odometer_m),
+      _mm_mul_pd(dt_, _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(vx_new, vx_new), _mm_mul_pd(vy_new, vy_new)))));
+  const __m128d wheel = _mm_add_pd(_mm_set_pd(sb.wheel_rotation_rad, sa.wheel_rotation_rad),
+                                   _mm_mul_pd(_mm_mul_pd(dt_, vx_new), inv_radius_));
+  const __m128d accel_long_new =
+      _mm_sub_pd(_mm_mul_pd(_mm_sub_pd(vx_new, vx), inv_dt_), _mm_mul_pd(_mm_mul_pd(w, vy), r));
+  const __m128d accel_lat_new = _mm_add_pd(_mm_mul_pd(_mm_mul_pd(w, fy_total), inv_mass_),
+                                           _mm_mul_pd(_mm_mul_pd(one_minus_w, vx_new), r_new));
+  store(vx_new, na.vx_mps, nb.vx_mps);
+  store(vy_new, na.vy_mps, nb.vy_mps);
+  store(r_new, na.yaw_rate_radps, nb.yaw_rate_radps);
+  store(yaw_new, na.yaw_rad, nb.yaw_rad);
+  store(x_new, na.x_m, nb.x_m);
+  store(y_new, na.y_m, nb.y_m);
+  store(odometer, na.odometer_m, nb.odometer_m);
+  store(wheel, na.wheel_rotation_rad, nb.wheel_rotation_rad);
+  store(accel_long_new, na.accel_long_mps2, nb.accel_long_mps2);
+  store(accel_lat_new, na.accel_lat_mps2, nb.accel_lat_mps2);
+}
+#endif  // __SSE2__
+
 }  // namespace
 
 vehicle_state vehicle_step(const vehicle_params& p, const road_surface& surface, const vehicle_state& s,
@@ -243,14 +404,19 @@ void vehicle_control_step_pair(const vehicle_params& params_a, vehicle_state& st
   const double inv_substep = 1.0 / substep_s;
   const held_controls held_a = hold(params_a, controls_a);
   const held_controls held_b = hold(params_b, controls_b);
-  // The two cars' substeps alternate in one loop: their dependency chains are independent, so the
-  // processor overlaps them (each substep alone is latency-bound). Same arithmetic as two calls.
+  // The two cars' substeps side by side: in the two lanes of SSE2 registers where there is SSE2
+  // (substep_pair), else alternating in one loop. Same arithmetic as two calls either way.
   vehicle_state a[2] = {state_a, vehicle_state{}};
   vehicle_state b[2] = {state_b, vehicle_state{}};
+#if defined(__SSE2__)
+  const substep_pair pair(params_a, held_a, params_b, held_b, surface, substep_s, inv_substep);
+  for (int i = 0; i < substeps_per_control_step; ++i) pair.step(a[i % 2], b[i % 2], a[(i + 1) % 2], b[(i + 1) % 2]);
+#else
   for (int i = 0; i < substeps_per_control_step; ++i) {
     substep(params_a, surface, a[i % 2], held_a, substep_s, inv_substep, a[(i + 1) % 2]);
     substep(params_b, surface, b[i % 2], held_b, substep_s, inv_substep, b[(i + 1) % 2]);
   }
+#endif
   state_a = a[substeps_per_control_step % 2];
   state_b = b[substeps_per_control_step % 2];
 }
