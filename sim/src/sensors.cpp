@@ -70,8 +70,8 @@ std::vector<double> scr_default_angles() {
 }
 
 pose2 sensor_origin(double x_m, double y_m, double yaw_rad, const range_beams& beams) noexcept {
-  return {x_m + beams.mount_forward_m * std::cos(yaw_rad), y_m + beams.mount_forward_m * std::sin(yaw_rad),
-          yaw_rad};
+  const detail::sin_cos_pair yaw = detail::fast_sin_cos(yaw_rad);
+  return {x_m + beams.mount_forward_m * yaw.cos, y_m + beams.mount_forward_m * yaw.sin, yaw_rad};
 }
 
 void sense_ranges(const track& road, double x_m, double y_m, double yaw_rad, const range_beams& beams,

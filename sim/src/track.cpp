@@ -246,7 +246,8 @@ track_projection track::project_scan(double x_m, double y_m) const {
       const double dx = x_m - end.x_m;
       const double dy = y_m - end.y_m;
       dist = std::sqrt(dx * dx + dy * dy);
-      offset = -std::sin(end.heading_rad) * dx + std::cos(end.heading_rad) * dy;  // rare: far from the road
+      const detail::sin_cos_pair h = detail::fast_sin_cos(end.heading_rad);  // off the road, beyond the ends
+      offset = -h.sin * dx + h.cos * dy;
     }
     if (dist < best_dist) {
       best_dist = dist;

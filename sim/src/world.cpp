@@ -406,7 +406,7 @@ void world::step(const vehicle_controls& ego_command) {
     idm_params p = c.traffic_idm;
     p.desired_speed_mps = std::max(1.0, v_ref + 5.0);  // the free-road term must not bind near v_ref
     leader_accel = std::min(
-        leader_accel, idm_accel_mps2(p, state_.leader.vx_mps, leader_ahead.gap_m, leader_ahead.speed_mps));
+        leader_accel, idm_accel_prevalidated_mps2(p, state_.leader.vx_mps, leader_ahead.gap_m, leader_ahead.speed_mps));
   }
   vehicle_controls lc{};
   accel_to_pedals(c.leader_params, state_.leader, leader_accel, lc);
@@ -415,17 +415,18 @@ void world::step(const vehicle_controls& ego_command) {
   state_.leader_controls = lc;
 
   // Traffic: IDM accelerations from the current state, all at once; during a lane change the car
-  // heeds the cars ahead in both lanes.
+  // heeds the cars ahead in both lanes. (IDM params: the validated config with a desired speed
+  // >= 1 m/s, so the per-call validation is skipped.)
   for (std::size_t i = 0; i < state_.traffic.size(); ++i) {
     const traffic_car& t = state_.traffic[i];
     const idm_params p = traffic_idm_for(t);
     const lane_neighbor ahead = nearest_in_lane(t.lane, t.s_m, +1.0, i + 2, false);
     double a =
-        idm_accel_mps2(p, t.speed_mps, ahead.present ? ahead.gap_m : idm_no_leader_gap_m, ahead.speed_mps);
+        idm_accel_prevalidated_mps2(p, t.speed_mps, ahead.present ? ahead.gap_m : idm_no_leader_gap_m, ahead.speed_mps);
     if (t.changing) {
       const lane_neighbor old_ahead = nearest_in_lane(t.from_lane, t.s_m, +1.0, i + 2, false);
       if (old_ahead.present)
-        a = std::min(a, idm_accel_mps2(p, t.speed_mps, old_ahead.gap_m, old_ahead.speed_mps));
+        a = std::min(a, idm_accel_prevalidated_mps2(p, t.speed_mps, old_ahead.gap_m, old_ahead.speed_mps));
     }
     traffic_accel_[i] = a;
   }

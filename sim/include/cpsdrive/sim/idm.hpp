@@ -38,6 +38,10 @@ double idm_free_road_accel_mps2(const idm_params& params, double speed_mps);
 // - speed_mps < 0 is treated as 0 (IDM describes forward driving).
 // - Throws std::invalid_argument when params are invalid (see validate), e.g. v0 <= 0.
 double idm_accel_mps2(const idm_params& params, double speed_mps, double gap_m, double leader_speed_mps);
+// The same without validate(params), for inner loops whose params were validated once (the world's
+// traffic: its config is validated at construction). Invalid params give meaningless numbers.
+double idm_accel_prevalidated_mps2(const idm_params& params, double speed_mps, double gap_m,
+                                   double leader_speed_mps) noexcept;
 
 // Equilibrium gap behind a leader at the same speed v (0 <= v < v0):
 // s_e(v) = (s0 + v T) / sqrt(1 - (v/v0)^delta); +inf for v >= v0.
