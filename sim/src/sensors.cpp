@@ -83,17 +83,25 @@ void sense_ranges(const track& road, double x_m, double y_m, double yaw_rad, con
   const pose2 origin = sensor_origin(x_m, y_m, yaw_rad, beams);
   const double max_range = beams.max_range_m;
   // Per box, once for all beams: its centre relative to the origin and its circumscribed radius (the
-  // same expressions the per-beam test used, so the same values). The boxes are the world's few cars.
+  // same expressions the per-beam test used, so the same values). The boxes are the world's few cars;
+  // those whose circle lies wholly beyond the beams' reach (with a metre to spare over rounding) are
+  // left out: no beam could come nearer than its range to them, so they change no reading.
   constexpr std::size_t cached_boxes = 32;
   struct box_ref {
     double cx, cy, radius;
+    const vehicle_box* box;
   };
   box_ref refs[cached_boxes];
-  const std::size_t n_cached = std::min(boxes.size(), cached_boxes);
-  for (std::size_t k = 0; k < n_cached; ++k) {
-    const vehicle_box& box = boxes[k];
-    refs[k] = {box.x_m - origin.x_m, box.y_m - origin.y_m,
-               0.5 * std::sqrt(box.length_m * box.length_m + box.width_m * box.width_m)};
+  std::size_t n_refs = 0;
+  const bool cached = boxes.size() <= cached_boxes;
+  if (cached) {
+    for (const vehicle_box& box : boxes) {
+      const box_ref ref{box.x_m - origin.x_m, box.y_m - origin.y_m,
+                        0.5 * std::sqrt(box.length_m * box.length_m + box.width_m * box.width_m), &box};
+      const double reach = beams.max_range_m + ref.radius + 1.0;
+      if (ref.cx * ref.cx + ref.cy * ref.cy > reach * reach) continue;
+      refs[n_refs++] = ref;
+    }
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
     const double angle = yaw_rad + beams.angles_rad[i];
@@ -102,13 +110,14 @@ void sense_ranges(const track& road, double x_m, double y_m, double yaw_rad, con
     const double dy = dir.sin;
     double r = std::min(road.cast_ray_dir_to_edges_hit(origin.x_m, origin.y_m, dx, dy, max_range).distance_m,
                         max_range);
-    for (std::size_t k = 0; k < boxes.size(); ++k) {
-      const vehicle_box& box = boxes[k];
+    const std::size_t n = cached ? n_refs : boxes.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const vehicle_box& box = cached ? *refs[k].box : boxes[k];
       // Cheap reject: the box's circumscribed circle is behind the origin or beyond the current best.
-      const box_ref ref = k < n_cached ? refs[k]
-                                       : box_ref{box.x_m - origin.x_m, box.y_m - origin.y_m,
-                                                 0.5 * std::sqrt(box.length_m * box.length_m +
-                                                                 box.width_m * box.width_m)};
+      const box_ref ref = cached ? refs[k]
+                                 : box_ref{box.x_m - origin.x_m, box.y_m - origin.y_m,
+                                           0.5 * std::sqrt(box.length_m * box.length_m + box.width_m * box.width_m),
+                                           &box};
       const double along = ref.cx * dx + ref.cy * dy;
       const double across = ref.cx * dy - ref.cy * dx;
       if (along + ref.radius < 0.0 || along - ref.radius > r || std::abs(across) > ref.radius) continue;

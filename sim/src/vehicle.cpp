@@ -110,8 +110,8 @@ held_controls hold(const vehicle_params& p, const vehicle_controls& controls) no
 // Powertrain of a substep: sets n.gear and n.engine_rpm and returns the drive force at the front
 // axle. rpm from the wheels, clamped to idle..redline for the torque lookup; fuel cut at the redline.
 // No engine braking; neutral idles.
-double powertrain(const vehicle_params& p, const vehicle_state& s, const held_controls& held, double vx,
-                  vehicle_state& n) noexcept {
+inline double powertrain(const vehicle_params& p, const vehicle_state& s, const held_controls& held, double vx,
+                         vehicle_state& n) noexcept {
   const double wheel_radps = vx * held.inv_wheel_radius;
   n.gear = select_gear(p, s, *held.controls, wheel_radps);
   const double ratio = gear_ratio(p, n.gear);
