@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Reads interleaved cpsdrive-sim-bench runs of two builds (Google Benchmark JSON files named
-old-N.json and new-N.json in one directory) and prints, per benchmark, the median CPU time per
-control step of each build over the N runs, its spread, and the speed-up old/new.
+old-N.json and new-N.json in one directory, N = the round) and prints, per benchmark, the median CPU
+time per control step of each build over the rounds, the speed-up old/new of those medians, and the
+median and range of the per-round speed-ups (old and new of one round ran back to back).
 
   compare_runs.py DIR
 
@@ -47,21 +48,29 @@ def main(argv):
     if len(argv) != 2:
         print(__doc__, file=sys.stderr)
         return 2
-    runs = {"old": {}, "new": {}}
-    for side in runs:
-        for path in sorted(glob.glob(os.path.join(argv[1], f"{side}-*.json"))):
-            for name, values in load(path).items():
-                runs[side].setdefault(name, []).extend(values)
-    common = sorted(set(runs["old"]) & set(runs["new"]))
-    if not common:
-        print("compare_runs: no benchmark found in both old-*.json and new-*.json", file=sys.stderr)
+    # rounds[i] = {"old": {name: [ns, ...]}, "new": {...}} for the files old-i.json / new-i.json
+    rounds = {}
+    for side in ("old", "new"):
+        for path in glob.glob(os.path.join(argv[1], f"{side}-*.json")):
+            i = re.search(r"-(\d+)\.json$", path)
+            if i:
+                rounds.setdefault(int(i.group(1)), {})[side] = load(path)
+    pairs = [r for _, r in sorted(rounds.items()) if "old" in r and "new" in r]
+    names = sorted(set.intersection(*(set(r["old"]) & set(r["new"]) for r in pairs))) if pairs else []
+    if not names:
+        print("compare_runs: no benchmark found in both old-N.json and new-N.json", file=sys.stderr)
         return 2
-    print(f"{'benchmark':<26} {'old ns/step':>12} {'new ns/step':>12} {'old/new':>8}   runs  old range / new range")
-    for name in common:
-        old, new = runs["old"][name], runs["new"][name]
+    print(f"{'benchmark':<26} {'old ns/step':>12} {'new ns/step':>12} {'old/new':>8} {'per round':>10}"
+          f"   rounds  per-round ratios min-max")
+    for name in names:
+        old = [statistics.median(r["old"][name]) for r in pairs]
+        new = [statistics.median(r["new"][name]) for r in pairs]
+        ratios = [o / n for o, n in zip(old, new)]
         mo, mn = statistics.median(old), statistics.median(new)
-        print(f"{name:<26} {mo:>12,.0f} {mn:>12,.0f} {mo / mn:>7.2f}x   {len(old):>2}/{len(new):<2} "
-              f"{min(old):,.0f}-{max(old):,.0f} / {min(new):,.0f}-{max(new):,.0f}")
+        print(f"{name:<26} {mo:>12,.0f} {mn:>12,.0f} {mo / mn:>7.2f}x {statistics.median(ratios):>9.2f}x"
+              f"   {len(pairs):>6}  {min(ratios):.2f}-{max(ratios):.2f}")
+    print("old/new: ratio of the medians; per round: median of the ratios of the two runs of one round "
+          "(the fairer figure when the machine's load changes during the comparison)")
     return 0
 
 

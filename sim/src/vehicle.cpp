@@ -255,8 +255,15 @@ class substep_pair {
   void step(const vehicle_state& sa, const vehicle_state& sb, vehicle_state& na, vehicle_state& nb) const noexcept;
 
  private:
-  // std::max(x, y) and std::clamp(v, lo, hi), with their exact semantics (NaN and signed zeros).
-  static __m128d max_of(__m128d x, __m128d y) noexcept { return detail::select_pd(_mm_cmplt_pd(x, y), y, x); }
+  // std::max(x, y) = x < y ? y : x, exactly (NaN and signed zeros included): maxpd(y, x) is
+  // y > x ? y : x.
+  static __m128d max_of(__m128d x, __m128d y) noexcept { return _mm_max_pd(y, x); }
+  // std::clamp(v, lo, hi) = v < lo ? lo : hi < v ? hi : v, exactly. clamp_ordered is the two-instruction
+  // form max(lo, min(hi, v)), the same whenever !(hi < lo) (NaN included): the limits below that are
+  // +-(a non-negative number). clamp_of keeps the selects for a pair of limits that could cross.
+  static __m128d clamp_ordered(__m128d v, __m128d lo, __m128d hi) noexcept {
+    return _mm_max_pd(lo, _mm_min_pd(hi, v));
+  }
   static __m128d clamp_of(__m128d v, __m128d lo, __m128d hi) noexcept {
     return detail::select_pd(_mm_cmplt_pd(v, lo), lo, detail::select_pd(_mm_cmplt_pd(hi, v), hi, v));
   }
@@ -305,8 +312,8 @@ void substep_pair::step(const vehicle_state& sa, const vehicle_state& sb, vehicl
   const __m128d front_brake =
       select_pd(_mm_cmpgt_pd(weight, zero), _mm_mul_pd(_mm_mul_pd(brake_n, front_load), inv_weight_), zero);
   const __m128d rear_brake = _mm_sub_pd(brake_n, front_brake);
-  const __m128d fx_front = clamp_of(_mm_sub_pd(drive, front_brake), neg(front_limit), front_limit);
-  const __m128d fx_rear = clamp_of(neg(rear_brake), neg(rear_limit), rear_limit);
+  const __m128d fx_front = clamp_ordered(_mm_sub_pd(drive, front_brake), neg(front_limit), front_limit);
+  const __m128d fx_rear = clamp_ordered(neg(rear_brake), neg(rear_limit), rear_limit);
 
   const __m128d slip_front = _mm_sub_pd(fast_atan2_pd(_mm_add_pd(vy, _mm_mul_pd(a_, r)), vx), steer_);
   const __m128d slip_rear = fast_atan2_pd(_mm_sub_pd(vy, _mm_mul_pd(b_, r)), vx);
@@ -314,15 +321,15 @@ void substep_pair::step(const vehicle_state& sa, const vehicle_state& sb, vehicl
       max_of(zero, _mm_sub_pd(_mm_mul_pd(front_limit, front_limit), _mm_mul_pd(fx_front, fx_front))));
   const __m128d fy_rear_max =
       _mm_sqrt_pd(max_of(zero, _mm_sub_pd(_mm_mul_pd(rear_limit, rear_limit), _mm_mul_pd(fx_rear, fx_rear))));
-  const __m128d fy_front = clamp_of(_mm_mul_pd(neg_cf_, slip_front), neg(fy_front_max), fy_front_max);
-  const __m128d fy_rear = clamp_of(_mm_mul_pd(neg_cr_, slip_rear), neg(fy_rear_max), fy_rear_max);
+  const __m128d fy_front = clamp_ordered(_mm_mul_pd(neg_cf_, slip_front), neg(fy_front_max), fy_front_max);
+  const __m128d fy_rear = clamp_ordered(_mm_mul_pd(neg_cr_, slip_rear), neg(fy_rear_max), fy_rear_max);
 
   const __m128d drag = _mm_mul_pd(_mm_mul_pd(drag_k_, vx), vx);
   const __m128d rolling = _mm_mul_pd(crr_, weight);
   const __m128d front_lateral = _mm_add_pd(_mm_mul_pd(fx_front, sin_d_), _mm_mul_pd(fy_front, cos_d_));
   const __m128d fy_total = _mm_add_pd(front_lateral, fy_rear);
   const __m128d yaw_moment = _mm_sub_pd(_mm_mul_pd(a_, front_lateral), _mm_mul_pd(b_, fy_rear));
-  const __m128d w = clamp_of(_mm_mul_pd(_mm_sub_pd(vx, kin_below_), inv_blend_), zero, one);
+  const __m128d w = clamp_ordered(_mm_mul_pd(_mm_sub_pd(vx, kin_below_), inv_blend_), zero, one);
 
   const __m128d longitudinal = _mm_sub_pd(
       _mm_sub_pd(_mm_add_pd(_mm_mul_pd(fx_front, cos_d_), fx_rear), drag), rolling);
