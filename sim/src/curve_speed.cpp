@@ -39,6 +39,7 @@ curve_speed_limit::curve_speed_limit(const track& road, const curve_speed_params
   lap_m_ = road.length_m();
   const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(lap_m_ / p.sample_spacing_m)));
   spacing_m_ = lap_m_ / static_cast<double>(n);
+  inv_spacing_ = 1.0 / spacing_m_;
   speed_mps_.assign(n, p.cap_mps);
   for (std::size_t i = 0; i < n; ++i) {
     const double s = static_cast<double>(i) * spacing_m_;
@@ -70,7 +71,7 @@ double curve_speed_limit::at(double s_m) const noexcept {
   // fmod returns s itself for |s| < lap (nearly every call): skip it there; same result.
   double s = s_m > -lap_m_ && s_m < lap_m_ ? s_m : std::fmod(s_m, lap_m_);
   if (s < 0.0) s += lap_m_;
-  const double u = s / spacing_m_;
+  const double u = s * inv_spacing_;
   const auto i = std::min(static_cast<std::size_t>(u), speed_mps_.size() - 1);
   const double f = u - static_cast<double>(i);
   // Interpolating v^2 (not v) keeps the deceleration between samples constant, as braking is.

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cpsdrive/sim/rng.hpp"
+#include "fast_trig.hpp"
 
 namespace cpsdrive::sim {
 
@@ -49,8 +50,8 @@ dip_value braking_dip(const leader_profile_params& p, std::uint64_t seed, double
   const double tau_s = time_s - event.start_s;
   if (!event.present || tau_s < 0.0 || tau_s > p.braking_duration_s) return {};
   const double w = two_pi / p.braking_duration_s;
-  return {-0.5 * event.depth_mps * (1.0 - std::cos(w * tau_s)),
-          -0.5 * event.depth_mps * w * std::sin(w * tau_s)};
+  const detail::sin_cos_pair t = detail::fast_sin_cos(w * tau_s);
+  return {-0.5 * event.depth_mps * (1.0 - t.cos), -0.5 * event.depth_mps * w * t.sin};
 }
 
 void check_time(double time_s) {
@@ -98,7 +99,7 @@ double leader_speed_mps(const leader_profile_params& p, std::uint64_t seed, doub
   double speed = p.mean_speed_mps + braking_offset_mps(p);
   for (int i = 0; i < leader_wave_count; ++i) {
     const double w = two_pi / p.wave_period_s[i];
-    speed += p.wave_amplitude_mps[i] * std::sin(w * time_s + phases[i]);
+    speed += p.wave_amplitude_mps[i] * detail::fast_sin_cos(w * time_s + phases[i]).sin;
   }
   return speed + braking_dip(p, seed, time_s).speed_mps;
 }
@@ -110,7 +111,7 @@ double leader_accel_mps2(const leader_profile_params& p, std::uint64_t seed, dou
   double accel = 0.0;
   for (int i = 0; i < leader_wave_count; ++i) {
     const double w = two_pi / p.wave_period_s[i];
-    accel += p.wave_amplitude_mps[i] * w * std::cos(w * time_s + phases[i]);
+    accel += p.wave_amplitude_mps[i] * w * detail::fast_sin_cos(w * time_s + phases[i]).cos;
   }
   return accel + braking_dip(p, seed, time_s).accel_mps2;
 }

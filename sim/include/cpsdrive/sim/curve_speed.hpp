@@ -39,6 +39,7 @@ class curve_speed_limit {
  private:
   std::vector<double> speed_mps_;
   double spacing_m_ = 1.0;
+  double inv_spacing_ = 1.0;  // 1 / spacing_m_: at() multiplies (it runs for every car every step)
   double lap_m_ = 0.0;
   double min_mps_ = 0.0;
 };
