@@ -17,6 +17,7 @@ packages=(
   can-utils                           # candump/cansend for the vcan smoke and HIL tests
   python3-can                         # python-can: independent SocketCAN peer (Debian /usr/bin/python3)
   python3-canmatrix                   # DBC reader, independent check of the project's DBC codec
+  torcs                               # TORCS 1.3.7 itself: the yardstick of sim/bench/torcs_compare.py (optional)
 )
 
 missing=()

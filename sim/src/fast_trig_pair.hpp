@@ -29,8 +29,8 @@ struct sin_cos_pd {
 
 inline sin_cos_pd fast_sin_cos_pd(__m128d x) noexcept {
   const __m128d ax = abs_pd(x);
-  const __m128d in_range =
-      _mm_and_pd(_mm_cmple_pd(ax, _mm_set1_pd(fast_trig_max_abs_rad)), _mm_cmpge_pd(ax, _mm_set1_pd(0x1p-27)));
+  const __m128d in_range = _mm_and_pd(_mm_cmple_pd(ax, _mm_set1_pd(fast_trig_max_abs_rad)),
+                                      _mm_cmpge_pd(ax, _mm_set1_pd(0x1p-27)));
   if (_mm_movemask_pd(in_range) != 3) {
     double v[2];
     _mm_storeu_pd(v, x);
@@ -83,10 +83,10 @@ inline __m128d fast_atan2_pd(__m128d y, __m128d x) noexcept {
   const __m128d a = _mm_div_pd(select_pd(swap, ax, ay), select_pd(swap, ay, ax));  // [0, 1]
   const __m128i i = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(a, _mm_set1_pd(32.0)), _mm_set1_pd(0.5)));
   const __m128d c = _mm_mul_pd(_mm_cvtepi32_pd(i), _mm_set1_pd(0.03125));
-  const __m128d i_zero = _mm_castsi128_pd(
-      _mm_shuffle_epi32(_mm_cmpeq_epi32(i, _mm_setzero_si128()), _MM_SHUFFLE(1, 1, 0, 0)));
-  const __m128d t = select_pd(
-      i_zero, a, _mm_div_pd(_mm_sub_pd(a, c), _mm_add_pd(_mm_set1_pd(1.0), _mm_mul_pd(a, c))));
+  const __m128d i_zero =
+      _mm_castsi128_pd(_mm_shuffle_epi32(_mm_cmpeq_epi32(i, _mm_setzero_si128()), _MM_SHUFFLE(1, 1, 0, 0)));
+  const __m128d t =
+      select_pd(i_zero, a, _mm_div_pd(_mm_sub_pd(a, c), _mm_add_pd(_mm_set1_pd(1.0), _mm_mul_pd(a, c))));
   const __m128d z = _mm_mul_pd(t, t);
   __m128d poly = _mm_add_pd(_mm_set1_pd(-1.0 / 7.0), _mm_mul_pd(z, _mm_set1_pd(1.0 / 9.0)));
   poly = _mm_add_pd(_mm_set1_pd(1.0 / 5.0), _mm_mul_pd(z, poly));
@@ -96,7 +96,8 @@ inline __m128d fast_atan2_pd(__m128d y, __m128d x) noexcept {
   const __m128d table = _mm_set_pd(atan_32nds[idx[1]], atan_32nds[idx[0]]);
   __m128d angle = _mm_add_pd(table, _mm_add_pd(t, _mm_mul_pd(t, _mm_mul_pd(z, poly))));
   angle = select_pd(swap, _mm_sub_pd(_mm_set1_pd(0x1.921fb54442d18p+0), angle), angle);
-  const __m128d sign_x = _mm_castsi128_pd(_mm_srai_epi32(_mm_shuffle_epi32(_mm_castpd_si128(x), _MM_SHUFFLE(3, 3, 1, 1)), 31));
+  const __m128d sign_x =
+      _mm_castsi128_pd(_mm_srai_epi32(_mm_shuffle_epi32(_mm_castpd_si128(x), _MM_SHUFFLE(3, 3, 1, 1)), 31));
   angle = select_pd(sign_x, _mm_sub_pd(_mm_set1_pd(0x1.921fb54442d18p+1), angle), angle);
   // copysign(angle, y): angle is >= 0 here.
   const __m128d sign_bit = _mm_set1_pd(-0.0);

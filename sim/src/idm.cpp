@@ -64,7 +64,8 @@ double idm_accel_mps2(const idm_params& p, double speed_mps, double gap_m, doubl
 
 double idm_accel_prevalidated_mps2(const idm_params& p, double speed_mps, double gap_m,
                                    double leader_speed_mps) noexcept {
-  if (std::isinf(gap_m) && gap_m > 0.0) return clamp_accel(p, p.max_accel_mps2 * free_term(p, forward_speed(speed_mps)));
+  if (std::isinf(gap_m) && gap_m > 0.0)
+    return clamp_accel(p, p.max_accel_mps2 * free_term(p, forward_speed(speed_mps)));
   if (!(gap_m > 0.0)) return -p.max_decel_mps2;  // touching, overlapping or NaN
   const double v = forward_speed(speed_mps);
   const double ratio = idm_desired_gap_m(p, v, leader_speed_mps) / gap_m;

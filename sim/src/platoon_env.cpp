@@ -91,9 +91,8 @@ observation platoon_env::sense_observation() {
   obs[12] = to_float(st.ego_projection.offset_m / road.half_width_m());
   // remainder() is exact; an error already within [-pi, pi] (nearly always) is its own remainder.
   const double raw_error = st.ego.yaw_rad - st.ego_projection.heading_rad;
-  const double heading_error = std::abs(raw_error) <= std::numbers::pi
-                                   ? raw_error
-                                   : std::remainder(raw_error, 2.0 * std::numbers::pi);
+  const double heading_error =
+      std::abs(raw_error) <= std::numbers::pi ? raw_error : std::remainder(raw_error, 2.0 * std::numbers::pi);
   obs[13] = to_float(std::clamp(heading_error / std::numbers::pi, -1.0, 1.0));
   const lane_neighbor ahead = world_.car_ahead(world_.ego_lane(), st.ego_projection.s_m);
   obs[14] = ahead.present ? to_float(std::clamp(ahead.gap_m / obs_gap_scale_m, 0.0, 1.0)) : 1.0F;

@@ -114,10 +114,10 @@ void sense_ranges(const track& road, double x_m, double y_m, double yaw_rad, con
     for (std::size_t k = 0; k < n; ++k) {
       const vehicle_box& box = cached ? *refs[k].box : boxes[k];
       // Cheap reject: the box's circumscribed circle is behind the origin or beyond the current best.
-      const box_ref ref = cached ? refs[k]
-                                 : box_ref{box.x_m - origin.x_m, box.y_m - origin.y_m,
-                                           0.5 * std::sqrt(box.length_m * box.length_m + box.width_m * box.width_m),
-                                           &box};
+      const box_ref ref =
+          cached ? refs[k]
+                 : box_ref{box.x_m - origin.x_m, box.y_m - origin.y_m,
+                           0.5 * std::sqrt(box.length_m * box.length_m + box.width_m * box.width_m), &box};
       const double along = ref.cx * dx + ref.cy * dy;
       const double across = ref.cx * dy - ref.cy * dx;
       if (along + ref.radius < 0.0 || along - ref.radius > r || std::abs(across) > ref.radius) continue;

@@ -49,8 +49,7 @@ pose2 segment_pose(const track_segment& seg, double u_m, double offset_m) {
   const double phi = seg.start_angle_rad + k * u_m;
   const double r = seg.radius_m - std::copysign(1.0, k) * offset_m;
   const detail::sin_cos_pair t = detail::fast_sin_cos(phi);
-  return {seg.center_x_m + r * t.cos, seg.center_y_m + r * t.sin,
-          seg.start.heading_rad + k * u_m};
+  return {seg.center_x_m + r * t.cos, seg.center_y_m + r * t.sin, seg.start.heading_rad + k * u_m};
 }
 
 std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0, double d = 0.0, double e = 0.0,
@@ -204,8 +203,8 @@ track::Local track::local_of(const track_segment& seg, double x_m, double y_m) c
   const double dy = y_m - seg.center_y_m;
   const double k = seg.curvature_per_m;
   // Angle from the mid direction to (dx, dy), in [-pi, pi], without wrapping.
-  const double delta =
-      detail::fast_atan2(cross(seg.mid_dir_x, seg.mid_dir_y, dx, dy), seg.mid_dir_x * dx + seg.mid_dir_y * dy);
+  const double delta = detail::fast_atan2(cross(seg.mid_dir_x, seg.mid_dir_y, dx, dy),
+                                          seg.mid_dir_x * dx + seg.mid_dir_y * dy);
   const double r = std::sqrt(dx * dx + dy * dy);
   return {0.5 * seg.length_m + delta / k, std::copysign(1.0, k) * (seg.radius_m - r)};
 }

@@ -110,8 +110,8 @@ held_controls hold(const vehicle_params& p, const vehicle_controls& controls) no
 // Powertrain of a substep: sets n.gear and n.engine_rpm and returns the drive force at the front
 // axle. rpm from the wheels, clamped to idle..redline for the torque lookup; fuel cut at the redline.
 // No engine braking; neutral idles.
-inline double powertrain(const vehicle_params& p, const vehicle_state& s, const held_controls& held, double vx,
-                         vehicle_state& n) noexcept {
+inline double powertrain(const vehicle_params& p, const vehicle_state& s, const held_controls& held,
+                         double vx, vehicle_state& n) noexcept {
   const double wheel_radps = vx * held.inv_wheel_radius;
   n.gear = select_gear(p, s, *held.controls, wheel_radps);
   const double ratio = gear_ratio(p, n.gear);
@@ -121,7 +121,8 @@ inline double powertrain(const vehicle_params& p, const vehicle_state& s, const 
     n.engine_rpm = std::clamp(wheel_rpm_of_engine, p.idle_rpm, p.redline_rpm);
     if (wheel_rpm_of_engine < p.redline_rpm) {
       const double engine_nm = held.throttle * engine_torque_nm(p, n.engine_rpm);
-      drive_force_n = engine_nm * ratio * p.final_drive_ratio * p.driveline_efficiency * held.inv_wheel_radius;
+      drive_force_n =
+          engine_nm * ratio * p.final_drive_ratio * p.driveline_efficiency * held.inv_wheel_radius;
     }
   } else {
     n.engine_rpm = p.idle_rpm;
@@ -183,13 +184,12 @@ void substep(const vehicle_params& p, const road_surface& surface, const vehicle
   const double yaw_moment_nm = a * (fx_front * sin_d + fy_front * cos_d) - b * fy_rear;
 
   // Blend weight: 0 = kinematic bicycle, 1 = dynamic bicycle.
-  const double w =
-      std::clamp((vx - p.kinematic_below_mps) * held.inv_blend_span, 0.0, 1.0);
+  const double w = std::clamp((vx - p.kinematic_below_mps) * held.inv_blend_span, 0.0, 1.0);
 
   // Velocities (explicit in the forces). vx >= 0: every resisting force stops the car and cannot
   // reverse it.
-  const double dvx =
-      (fx_front * cos_d + fx_rear - drag_n - rolling_n) * held.inv_mass + w * (-fy_front * sin_d * held.inv_mass + vy * r);
+  const double dvx = (fx_front * cos_d + fx_rear - drag_n - rolling_n) * held.inv_mass +
+                     w * (-fy_front * sin_d * held.inv_mass + vy * r);
   n.vx_mps = std::max(0.0, vx + dt_s * dvx);
   const double vy_dyn = vy + dt_s * (fy_total * held.inv_mass - vx * r);
   const double r_dyn = r + dt_s * yaw_moment_nm * held.inv_yaw_inertia;
@@ -215,7 +215,6 @@ void substep(const vehicle_params& p, const road_surface& surface, const vehicle
   n.accel_lat_mps2 = w * fy_total * held.inv_mass + (1.0 - w) * n.vx_mps * n.yaw_rate_radps;
 }
 
-
 #if defined(__SSE2__)
 // Two cars' substeps in the two lanes of SSE2 registers: substep() transcribed operation by
 // operation (packed IEEE arithmetic is the scalar arithmetic, per lane), so each car gets the same bits
@@ -233,7 +232,8 @@ class substep_pair {
     max_brake_ = both(pa.max_brake_force_n, pb.max_brake_force_n);
     neg_cf_ = both(-pa.cornering_stiffness_front_npr, -pb.cornering_stiffness_front_npr);
     neg_cr_ = both(-pa.cornering_stiffness_rear_npr, -pb.cornering_stiffness_rear_npr);
-    drag_k_ = both(0.5 * pa.air_density_kgpm3 * pa.drag_area_m2, 0.5 * pb.air_density_kgpm3 * pb.drag_area_m2);
+    drag_k_ =
+        both(0.5 * pa.air_density_kgpm3 * pa.drag_area_m2, 0.5 * pb.air_density_kgpm3 * pb.drag_area_m2);
     crr_ = both(pa.rolling_resistance, pb.rolling_resistance);
     kin_below_ = both(pa.kinematic_below_mps, pb.kinematic_below_mps);
     brake_ = both(ha.brake, hb.brake);
@@ -252,7 +252,8 @@ class substep_pair {
     inv_dt_ = _mm_set1_pd(inv_dt);
   }
 
-  void step(const vehicle_state& sa, const vehicle_state& sb, vehicle_state& na, vehicle_state& nb) const noexcept;
+  void step(const vehicle_state& sa, const vehicle_state& sb, vehicle_state& na,
+            vehicle_state& nb) const noexcept;
 
  private:
   // std::max(x, y) = x < y ? y : x, exactly (NaN and signed zeros included): maxpd(y, x) is
@@ -298,13 +299,14 @@ void substep_pair::step(const vehicle_state& sa, const vehicle_state& sb, vehicl
   nb.steer_rad = hb_.steer_rad;
   alignas(16) double vx_lanes[2];
   _mm_store_pd(vx_lanes, vx);
-  const __m128d drive = _mm_set_pd(powertrain(pb_, sb, hb_, vx_lanes[1], nb), powertrain(pa_, sa, ha_, vx_lanes[0], na));
+  const __m128d drive =
+      _mm_set_pd(powertrain(pb_, sb, hb_, vx_lanes[1], nb), powertrain(pa_, sa, ha_, vx_lanes[0], na));
 
   const __m128d weight = _mm_mul_pd(m_, g);
   const __m128d accel_long = _mm_set_pd(sb.accel_long_mps2, sa.accel_long_mps2);
   const __m128d front_load = clamp_of(
-      _mm_mul_pd(_mm_mul_pd(m_, _mm_sub_pd(_mm_mul_pd(g, b_), _mm_mul_pd(accel_long, h_))), inv_wheelbase_), zero,
-      weight);
+      _mm_mul_pd(_mm_mul_pd(m_, _mm_sub_pd(_mm_mul_pd(g, b_), _mm_mul_pd(accel_long, h_))), inv_wheelbase_),
+      zero, weight);
   const __m128d rear_load = _mm_sub_pd(weight, front_load);
   const __m128d front_limit = _mm_mul_pd(mu_, front_load);
   const __m128d rear_limit = _mm_mul_pd(mu_, rear_load);
@@ -331,8 +333,8 @@ void substep_pair::step(const vehicle_state& sa, const vehicle_state& sb, vehicl
   const __m128d yaw_moment = _mm_sub_pd(_mm_mul_pd(a_, front_lateral), _mm_mul_pd(b_, fy_rear));
   const __m128d w = clamp_ordered(_mm_mul_pd(_mm_sub_pd(vx, kin_below_), inv_blend_), zero, one);
 
-  const __m128d longitudinal = _mm_sub_pd(
-      _mm_sub_pd(_mm_add_pd(_mm_mul_pd(fx_front, cos_d_), fx_rear), drag), rolling);
+  const __m128d longitudinal =
+      _mm_sub_pd(_mm_sub_pd(_mm_add_pd(_mm_mul_pd(fx_front, cos_d_), fx_rear), drag), rolling);
   const __m128d dvx = _mm_add_pd(
       _mm_mul_pd(longitudinal, inv_mass_),
       _mm_mul_pd(w, _mm_add_pd(_mm_mul_pd(_mm_mul_pd(neg(fy_front), sin_d_), inv_mass_), _mm_mul_pd(vy, r))));
@@ -417,7 +419,8 @@ void vehicle_control_step_pair(const vehicle_params& params_a, vehicle_state& st
   vehicle_state b[2] = {state_b, vehicle_state{}};
 #if defined(__SSE2__)
   const substep_pair pair(params_a, held_a, params_b, held_b, surface, substep_s, inv_substep);
-  for (int i = 0; i < substeps_per_control_step; ++i) pair.step(a[i % 2], b[i % 2], a[(i + 1) % 2], b[(i + 1) % 2]);
+  for (int i = 0; i < substeps_per_control_step; ++i)
+    pair.step(a[i % 2], b[i % 2], a[(i + 1) % 2], b[(i + 1) % 2]);
 #else
   for (int i = 0; i < substeps_per_control_step; ++i) {
     substep(params_a, surface, a[i % 2], held_a, substep_s, inv_substep, a[(i + 1) % 2]);

@@ -41,7 +41,8 @@ oriented_box orient(const vehicle_box& b) noexcept {
 
 // Half extent of a box along the unit axis (ux, uy).
 double half_extent(const oriented_box& o, double ux, double uy) noexcept {
-  return 0.5 * o.box.length_m * std::abs(o.c * ux + o.s * uy) + 0.5 * o.box.width_m * std::abs(-o.s * ux + o.c * uy);
+  return 0.5 * o.box.length_m * std::abs(o.c * ux + o.s * uy) +
+         0.5 * o.box.width_m * std::abs(-o.s * ux + o.c * uy);
 }
 
 // Start gear: the highest gear whose rpm is not below the downshift threshold (1 if none).
@@ -406,7 +407,8 @@ void world::step(const vehicle_controls& ego_command) {
     idm_params p = c.traffic_idm;
     p.desired_speed_mps = std::max(1.0, v_ref + 5.0);  // the free-road term must not bind near v_ref
     leader_accel = std::min(
-        leader_accel, idm_accel_prevalidated_mps2(p, state_.leader.vx_mps, leader_ahead.gap_m, leader_ahead.speed_mps));
+        leader_accel,
+        idm_accel_prevalidated_mps2(p, state_.leader.vx_mps, leader_ahead.gap_m, leader_ahead.speed_mps));
   }
   vehicle_controls lc{};
   accel_to_pedals(c.leader_params, state_.leader, leader_accel, lc);
@@ -421,8 +423,8 @@ void world::step(const vehicle_controls& ego_command) {
     const traffic_car& t = state_.traffic[i];
     const idm_params p = traffic_idm_for(t);
     const lane_neighbor ahead = nearest_in_lane(t.lane, t.s_m, +1.0, i + 2, false);
-    double a =
-        idm_accel_prevalidated_mps2(p, t.speed_mps, ahead.present ? ahead.gap_m : idm_no_leader_gap_m, ahead.speed_mps);
+    double a = idm_accel_prevalidated_mps2(p, t.speed_mps, ahead.present ? ahead.gap_m : idm_no_leader_gap_m,
+                                           ahead.speed_mps);
     if (t.changing) {
       const lane_neighbor old_ahead = nearest_in_lane(t.from_lane, t.s_m, +1.0, i + 2, false);
       if (old_ahead.present)

@@ -17,8 +17,7 @@ using cpsdrive::sim::detail::fast_sin_cos;
 // Error allowed: 4 ulp of the larger of the value and 1e-3, plus what the argument reduction of a
 // large |x| loses (the reduced argument is exact to about 2^-100 |x|... bounded here by 1e-19 |x|).
 double allowed(double value, double x) {
-  return 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(value), 1e-3) +
-         1e-19 * std::abs(x);
+  return 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(value), 1e-3) + 1e-19 * std::abs(x);
 }
 
 // A fixed pseudo-random sweep (no std:: distributions: the same values everywhere).

@@ -13,12 +13,30 @@ namespace {
 using namespace cpsdrive::sim;
 
 bool same_bits(const vehicle_state& a, const vehicle_state& b) {
-  const double da[] = {a.x_m,     a.y_m,        a.yaw_rad,          a.vx_mps,     a.vy_mps,
-                       a.yaw_rate_radps, a.engine_rpm, a.steer_rad, a.wheel_rotation_rad, a.odometer_m,
-                       a.accel_long_mps2, a.accel_lat_mps2};
-  const double db[] = {b.x_m,     b.y_m,        b.yaw_rad,          b.vx_mps,     b.vy_mps,
-                       b.yaw_rate_radps, b.engine_rpm, b.steer_rad, b.wheel_rotation_rad, b.odometer_m,
-                       b.accel_long_mps2, b.accel_lat_mps2};
+  const double da[] = {a.x_m,
+                       a.y_m,
+                       a.yaw_rad,
+                       a.vx_mps,
+                       a.vy_mps,
+                       a.yaw_rate_radps,
+                       a.engine_rpm,
+                       a.steer_rad,
+                       a.wheel_rotation_rad,
+                       a.odometer_m,
+                       a.accel_long_mps2,
+                       a.accel_lat_mps2};
+  const double db[] = {b.x_m,
+                       b.y_m,
+                       b.yaw_rad,
+                       b.vx_mps,
+                       b.vy_mps,
+                       b.yaw_rate_radps,
+                       b.engine_rpm,
+                       b.steer_rad,
+                       b.wheel_rotation_rad,
+                       b.odometer_m,
+                       b.accel_long_mps2,
+                       b.accel_lat_mps2};
   return std::memcmp(da, db, sizeof da) == 0 && a.gear == b.gear;
 }
 
@@ -41,7 +59,7 @@ TEST_CASE("paired vehicle steps equal two single steps, bit for bit", "[sim][veh
     vehicle_state b{};
     a.vx_mps = 25.0;
     a.gear = 4;
-    b.vx_mps = 0.5;  // starts in the kinematic blend
+    b.vx_mps = 0.5;   // starts in the kinematic blend
     b.yaw_rad = 1e4;  // a heading wound up over many laps
     for (int k = 0; k < 3000; ++k) {
       vehicle_controls ca{};
