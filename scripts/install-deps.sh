@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages cpsdrive needs, only those missing. Safe to run again.
 # Runs apt-get as root (directly, or through sudo when it is there).
+# Usage: scripts/install-deps.sh [--bench]   (--bench: also the tools of the optional benchmarks)
 set -euo pipefail
 
 packages=(
@@ -21,6 +22,17 @@ packages=(
   python3-canmatrix                   # DBC reader: generates the firmware CAN codec at build time, checks it
   gcc-riscv64-unknown-elf             # bare-metal rv32 compiler: the raw CAN path must build without soft-float
 )
+
+# The optional benchmarks' tools: large, and never needed by the build or the test command.
+if [ "${1:-}" = "--bench" ]; then
+  packages+=(
+    torcs                             # TORCS 1.3.7 itself: the yardstick of sim/bench/torcs_compare.py
+    linux-perf                        # perf record/report: profiling the simulator's step
+  )
+elif [ $# -gt 0 ]; then
+  echo "install-deps: unknown argument '$1' (usage: scripts/install-deps.sh [--bench])" >&2
+  exit 2
+fi
 
 missing=()
 for p in "${packages[@]}"; do

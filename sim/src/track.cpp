@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "cpsdrive/base/angle.hpp"
+#include "fast_trig.hpp"
 
 namespace cpsdrive::sim {
 namespace {
@@ -37,8 +38,8 @@ pose2 segment_pose(const track_segment& seg, double u_m, double offset_m) {
   const double k = seg.curvature_per_m;
   const double phi = seg.start_angle_rad + k * u_m;
   const double r = seg.radius_m - std::copysign(1.0, k) * offset_m;
-  return {seg.center_x_m + r * std::cos(phi), seg.center_y_m + r * std::sin(phi),
-          seg.start.heading_rad + k * u_m};
+  const detail::sin_cos_pair t = detail::fast_sin_cos(phi);
+  return {seg.center_x_m + r * t.cos, seg.center_y_m + r * t.sin, seg.start.heading_rad + k * u_m};
 }
 
 std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0, double d = 0.0, double e = 0.0,
@@ -131,7 +132,9 @@ track::track(track_spec spec) : spec_(std::move(spec)) {
 }
 
 double track::wrap_s(double s_m) const {
-  double s = std::fmod(s_m, length_m_);
+  // |s| < length (the usual case): fmod would return s itself, so skip it; same result.
+  if (s_m >= 0.0 && s_m < length_m_) return s_m;
+  double s = s_m > -length_m_ && s_m < 0.0 ? s_m : std::fmod(s_m, length_m_);
   if (s < 0.0) s += length_m_;
   if (s >= length_m_) s = 0.0;  // fmod of a tiny negative number plus length can round up to length
   return s;
@@ -190,8 +193,8 @@ track::Local track::local_of(const track_segment& seg, double x_m, double y_m) c
   const double dy = y_m - seg.center_y_m;
   const double k = seg.curvature_per_m;
   // Angle from the mid direction to (dx, dy), in [-pi, pi], without wrapping.
-  const double delta =
-      std::atan2(cross(seg.mid_dir_x, seg.mid_dir_y, dx, dy), seg.mid_dir_x * dx + seg.mid_dir_y * dy);
+  const double delta = detail::fast_atan2(cross(seg.mid_dir_x, seg.mid_dir_y, dx, dy),
+                                          seg.mid_dir_x * dx + seg.mid_dir_y * dy);
   const double r = std::sqrt(dx * dx + dy * dy);
   return {0.5 * seg.length_m + delta / k, std::copysign(1.0, k) * (seg.radius_m - r)};
 }
@@ -232,7 +235,8 @@ track_projection track::project_scan(double x_m, double y_m) const {
       const double dx = x_m - end.x_m;
       const double dy = y_m - end.y_m;
       dist = std::sqrt(dx * dx + dy * dy);
-      offset = -std::sin(end.heading_rad) * dx + std::cos(end.heading_rad) * dy;  // rare: far from the road
+      const detail::sin_cos_pair h = detail::fast_sin_cos(end.heading_rad);  // off the road, beyond the ends
+      offset = -h.sin * dx + h.cos * dy;
     }
     if (dist < best_dist) {
       best_dist = dist;
@@ -277,8 +281,11 @@ track_projection track::project(double x_m, double y_m, std::size_t hint_segment
 }
 
 edge_hit track::cast_ray_to_edges_hit(double x_m, double y_m, double angle_rad, double max_range_m) const {
-  const double dx = std::cos(angle_rad);
-  const double dy = std::sin(angle_rad);
+  return cast_ray_dir_to_edges_hit(x_m, y_m, std::cos(angle_rad), std::sin(angle_rad), max_range_m);
+}
+
+edge_hit track::cast_ray_dir_to_edges_hit(double x_m, double y_m, double dx, double dy,
+                                          double max_range_m) const {
   edge_hit hit{max_range_m, track_edge::none, 0};
   for (std::size_t i = 0; i < segments_.size(); ++i) {
     const track_segment& seg = segments_[i];
@@ -297,9 +304,13 @@ edge_hit track::cast_ray_to_edges_hit(double x_m, double y_m, double angle_rad, 
         if (std::abs(denom) < 1e-12 * seg.length_m) continue;  // parallel
         const double wx = ax - x_m;
         const double wy = ay - y_m;
+        // sigma in [0, 1] tested on its numerator (sign-adjusted), so most misses need no division.
+        const double sigma_num = cross(wx, wy, dx, dy);
+        if (denom > 0.0 ? (sigma_num < 0.0 || sigma_num > denom) : (sigma_num > 0.0 || sigma_num < denom)) {
+          continue;
+        }
         const double t = cross(wx, wy, ex, ey) / denom;
-        const double sigma = cross(wx, wy, dx, dy) / denom;
-        if (t > ray_min_m && t < hit.distance_m && sigma >= 0.0 && sigma <= 1.0) hit = {t, edge, i};
+        if (t > ray_min_m && t < hit.distance_m) hit = {t, edge, i};
         continue;
       }
       // Ray against the edge circle (centre c, radius re), then keep roots whose polar angle is on the arc.

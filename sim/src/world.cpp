@@ -14,6 +14,7 @@
 #include "cpsdrive/base/normal_draw.hpp"
 #include "cpsdrive/base/require.hpp"
 #include "cpsdrive/base/splitmix64.hpp"
+#include "fast_trig.hpp"
 
 namespace cpsdrive::sim {
 
@@ -23,11 +24,22 @@ constexpr double two_pi = 2.0 * std::numbers::pi;
 
 constexpr base::arg_check require{"cpsdrive::sim world"};
 
+// A box with its heading's cosine and sine, worked out once per test rather than once per axis.
+struct oriented_box {
+  const vehicle_box& box;
+  double c;
+  double s;
+};
+
+oriented_box orient(const vehicle_box& b) noexcept {
+  const detail::sin_cos_pair t = detail::fast_sin_cos(b.yaw_rad);
+  return {b, t.cos, t.sin};
+}
+
 // Half extent of a box along the unit axis (ux, uy).
-double half_extent(const vehicle_box& b, double ux, double uy) noexcept {
-  const double c = std::cos(b.yaw_rad);
-  const double s = std::sin(b.yaw_rad);
-  return 0.5 * b.length_m * std::abs(c * ux + s * uy) + 0.5 * b.width_m * std::abs(-s * ux + c * uy);
+double half_extent(const oriented_box& o, double ux, double uy) noexcept {
+  return 0.5 * o.box.length_m * std::abs(o.c * ux + o.s * uy) +
+         0.5 * o.box.width_m * std::abs(-o.s * ux + o.c * uy);
 }
 
 // Start gear: the highest gear whose rpm is not below the downshift threshold (1 if none).
@@ -76,8 +88,9 @@ void accel_to_pedals(const vehicle_params& p, const vehicle_state& state, double
 
 double lane_keeping_steer(const track& road, const vehicle_params& p, const stanley_params& gains,
                           const vehicle_state& state, double lane_offset_m, std::size_t& hint) {
-  const double fx = state.x_m + p.cg_to_front_axle_m * std::cos(state.yaw_rad);
-  const double fy = state.y_m + p.cg_to_front_axle_m * std::sin(state.yaw_rad);
+  const detail::sin_cos_pair yaw = detail::fast_sin_cos(state.yaw_rad);
+  const double fx = state.x_m + p.cg_to_front_axle_m * yaw.cos;
+  const double fy = state.y_m + p.cg_to_front_axle_m * yaw.sin;
   const track_projection proj = road.project(fx, fy, hint);
   hint = proj.segment;
   const double cross_track_m = lane_offset_m - proj.offset_m;  // > 0: the lane is to the car's left
@@ -109,14 +122,17 @@ double lane_change_offset_m(double from_m, double to_m, double progress) noexcep
 bool boxes_overlap(const vehicle_box& a, const vehicle_box& b) noexcept {
   const double dx = b.x_m - a.x_m;
   const double dy = b.y_m - a.y_m;
-  const double yaws[2] = {a.yaw_rad, b.yaw_rad};
-  for (double yaw : yaws) {
-    const double c = std::cos(yaw);
-    const double s = std::sin(yaw);
-    const double axes[2][2] = {{c, s}, {-s, c}};
+  // Boxes whose circumscribed circles are apart (with a margin far above rounding) cannot overlap:
+  // the separating-axis test below would find a separating axis, so skip its trigonometry.
+  const double reach = 0.5 * (std::sqrt(a.length_m * a.length_m + a.width_m * a.width_m) +
+                              std::sqrt(b.length_m * b.length_m + b.width_m * b.width_m));
+  if (dx * dx + dy * dy > reach * reach * (1.0 + 1e-6) + 1e-6) return false;
+  const oriented_box boxes[2] = {orient(a), orient(b)};
+  for (const oriented_box& o : boxes) {
+    const double axes[2][2] = {{o.c, o.s}, {-o.s, o.c}};
     for (const auto& u : axes) {
       const double dist = std::abs(dx * u[0] + dy * u[1]);
-      if (dist > half_extent(a, u[0], u[1]) + half_extent(b, u[0], u[1])) return false;
+      if (dist > half_extent(boxes[0], u[0], u[1]) + half_extent(boxes[1], u[0], u[1])) return false;
     }
   }
   return true;
@@ -178,7 +194,10 @@ idm_params world::traffic_idm_for(const traffic_car& t) const {
 // The leader's target: the profile scaled by the weather, capped by the advisory half a second ahead
 // of the leader (its pedals lag the target by about that much).
 double world::leader_target_speed_mps() const {
-  const double profile = leader_speed_mps(config_.leader_profile, seed_, state_.time_s);
+  // step() worked out the profile at this time already (same function, same time: same value).
+  const double profile = state_.time_s == next_profile_time_s_
+                             ? next_profile_mps_
+                             : leader_speed_mps(config_.leader_profile, seed_, state_.time_s);
   const double look_s = state_.leader_projection.s_m + 0.5 * std::max(state_.leader.vx_mps, 0.0);
   return std::min(profile * state_.conditions.effects.speed_factor, speed_advisory().at(look_s));
 }
@@ -187,6 +206,7 @@ void world::reset(std::uint64_t seed) {
   seed_ = seed;
   const world_config& c = config_;
   state_ = world_state{};
+  next_profile_time_s_ = -1.0;  // no cached profile: times are >= 0
   state_.conditions = resolve_conditions(c.conditions, seed);
   const double lane_offset = road_.lane_center_offset_m(c.ego_lane);
   const double leader_s = c.ego_start_s_m + c.leader_gap_m + c.car_length_m;
@@ -366,8 +386,12 @@ void world::step(const vehicle_controls& ego_command) {
 
   // Leader: P controller on its target speed, with the target's rate of change as feed-forward, and
   // IDM braking when a car ahead in its lane (a cut-in, or the ego) comes too close.
-  const double v_ref = leader_target_speed_mps();
-  const double profile_next = leader_speed_mps(c.leader_profile, seed_, state_.time_s + control_step_s);
+  // The target as refresh_derived() stored it: nothing it depends on has changed since.
+  const double v_ref = state_.leader_target_speed_mps;
+  // The profile at the next step's time, as that step will compute its time (kept for it).
+  next_profile_time_s_ = static_cast<double>(state_.step + 1) * control_step_s;
+  next_profile_mps_ = leader_speed_mps(c.leader_profile, seed_, next_profile_time_s_);
+  const double profile_next = next_profile_mps_;
   const double look_next = state_.leader_projection.s_m + 0.5 * std::max(state_.leader.vx_mps, 0.0) +
                            std::max(state_.leader.vx_mps, 0.0) * control_step_s;
   const double v_ref_next =
@@ -380,7 +404,8 @@ void world::step(const vehicle_controls& ego_command) {
     idm_params p = c.traffic_idm;
     p.desired_speed_mps = std::max(1.0, v_ref + 5.0);  // the free-road term must not bind near v_ref
     leader_accel = std::min(
-        leader_accel, idm_accel_mps2(p, state_.leader.vx_mps, leader_ahead.gap_m, leader_ahead.speed_mps));
+        leader_accel,
+        idm_accel_prevalidated_mps2(p, state_.leader.vx_mps, leader_ahead.gap_m, leader_ahead.speed_mps));
   }
   vehicle_controls lc{};
   accel_to_pedals(c.leader_params, state_.leader, leader_accel, lc);
@@ -389,25 +414,25 @@ void world::step(const vehicle_controls& ego_command) {
   state_.leader_controls = lc;
 
   // Traffic: IDM accelerations from the current state, all at once; during a lane change the car
-  // heeds the cars ahead in both lanes.
+  // heeds the cars ahead in both lanes. (IDM params: the validated config with a desired speed
+  // >= 1 m/s, so the per-call validation is skipped.)
   for (std::size_t i = 0; i < state_.traffic.size(); ++i) {
     const traffic_car& t = state_.traffic[i];
     const idm_params p = traffic_idm_for(t);
     const lane_neighbor ahead = nearest_in_lane(t.lane, t.s_m, +1.0, i + 2, false);
-    double a =
-        idm_accel_mps2(p, t.speed_mps, ahead.present ? ahead.gap_m : idm_no_leader_gap_m, ahead.speed_mps);
+    double a = idm_accel_prevalidated_mps2(p, t.speed_mps, ahead.present ? ahead.gap_m : idm_no_leader_gap_m,
+                                           ahead.speed_mps);
     if (t.changing) {
       const lane_neighbor old_ahead = nearest_in_lane(t.from_lane, t.s_m, +1.0, i + 2, false);
       if (old_ahead.present)
-        a = std::min(a, idm_accel_mps2(p, t.speed_mps, old_ahead.gap_m, old_ahead.speed_mps));
+        a = std::min(a, idm_accel_prevalidated_mps2(p, t.speed_mps, old_ahead.gap_m, old_ahead.speed_mps));
     }
     traffic_accel_[i] = a;
   }
   if (c.traffic_lane_changes) plan_traffic_lane_changes();
 
   const road_surface& surface = state_.conditions.effects.surface;
-  state_.ego = vehicle_control_step(c.ego_params, surface, state_.ego, applied);
-  state_.leader = vehicle_control_step(c.leader_params, surface, state_.leader, lc);
+  vehicle_control_step_pair(c.ego_params, state_.ego, applied, c.leader_params, state_.leader, lc, surface);
   for (std::size_t i = 0; i < state_.traffic.size(); ++i) move_traffic(i, traffic_accel_[i]);
   ++state_.step;
   state_.time_s = static_cast<double>(state_.step) * control_step_s;
@@ -421,7 +446,7 @@ void world::sense_ego_ranges(const range_beams& beams, std::span<double> out) {
 
 double world::sense_ego_speed_mps() {
   // Drawn whatever sigma is, so the stream's use is fixed per call.
-  const double z = base::next_standard_normal(sensor_rng_);
+  const double z = base::next_standard_normal(sensor_rng_, detail::fast_cosine{});
   return std::max(0.0, state_.ego.vx_mps + state_.conditions.speed_sensor_sigma_mps * z);
 }
 
