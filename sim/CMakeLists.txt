@@ -44,10 +44,12 @@ cpsdrive_sim_part(conditions SOURCES src/conditions.cpp src/curve_speed.cpp
   PUBLIC cpsdrive_sim_track cpsdrive_sim_vehicle cpsdrive_sim_sensors)
 
 # Platoon world (world.hpp: ego, leader, IDM traffic, collisions) and the Gym-style environment
-# (platoon_env.hpp: discrete actions, 16-float observation, reward, batch). docs/sim-env.md.
-cpsdrive_sim_part(env SOURCES src/world.cpp src/platoon_env.cpp
+# (platoon_env.hpp: discrete actions, 16-float observation, reward, batch on worker threads:
+# worker_pool). docs/sim-env.md.
+cpsdrive_sim_part(env SOURCES src/world.cpp src/platoon_env.cpp src/worker_pool.cpp
   PUBLIC cpsdrive_sim_track cpsdrive_sim_vehicle cpsdrive_sim_sensors cpsdrive_sim_traffic cpsdrive_sim_reward
-         cpsdrive_sim_conditions)
+         cpsdrive_sim_conditions
+  PRIVATE Threads::Threads)
 
 # The reference "conventional driver" (reference_driver.hpp: IDM + Stanley + MOBIL, the human proxy
 # of behaviour similarity), its demonstration logs (demonstration_log.hpp) and policy evaluation by

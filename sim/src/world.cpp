@@ -191,15 +191,21 @@ idm_params world::traffic_idm_for(const traffic_car& t) const {
   return p;
 }
 
-// The leader's target: the profile scaled by the weather, capped by the advisory half a second ahead
-// of the leader (its pedals lag the target by about that much).
+// The one formula of the leader's target speed: its profile speed scaled by the weather, capped by the
+// curve advisory at `look_s`.
+double world::leader_target_mps(double profile_mps, double look_s) const {
+  return std::min(profile_mps * state_.conditions.effects.speed_factor, speed_advisory().at(look_s));
+}
+
+// The leader's target now: the advisory half a second ahead of the leader (its pedals lag the target
+// by about that much).
 double world::leader_target_speed_mps() const {
   // step() worked out the profile at this time already (same function, same time: same value).
   const double profile = state_.time_s == next_profile_time_s_
                              ? next_profile_mps_
                              : leader_speed_mps(config_.leader_profile, seed_, state_.time_s);
   const double look_s = state_.leader_projection.s_m + 0.5 * std::max(state_.leader.vx_mps, 0.0);
-  return std::min(profile * state_.conditions.effects.speed_factor, speed_advisory().at(look_s));
+  return leader_target_mps(profile, look_s);
 }
 
 void world::reset(std::uint64_t seed) {
@@ -210,9 +216,9 @@ void world::reset(std::uint64_t seed) {
   state_.conditions = resolve_conditions(c.conditions, seed);
   const double lane_offset = road_.lane_center_offset_m(c.ego_lane);
   const double leader_s = c.ego_start_s_m + c.leader_gap_m + c.car_length_m;
-  const double v0 =
-      std::min(leader_speed_mps(c.leader_profile, seed, 0.0) * state_.conditions.effects.speed_factor,
-               std::min(speed_advisory().at(leader_s), speed_advisory().at(c.ego_start_s_m)));
+  // Both cars start at the leader's target, within the advisory at the ego's position too.
+  const double v0 = std::min(leader_target_mps(leader_speed_mps(c.leader_profile, seed, 0.0), leader_s),
+                             speed_advisory().at(c.ego_start_s_m));
   state_.ego = car_at(road_, c.ego_params, c.ego_start_s_m, lane_offset, v0);
   state_.leader = car_at(road_, c.leader_params, leader_s, lane_offset, v0);
   state_.ego_projection.segment = track::no_hint;
@@ -394,8 +400,7 @@ void world::step(const vehicle_controls& ego_command) {
   const double profile_next = next_profile_mps_;
   const double look_next = state_.leader_projection.s_m + 0.5 * std::max(state_.leader.vx_mps, 0.0) +
                            std::max(state_.leader.vx_mps, 0.0) * control_step_s;
-  const double v_ref_next =
-      std::min(profile_next * state_.conditions.effects.speed_factor, speed_advisory().at(look_next));
+  const double v_ref_next = leader_target_mps(profile_next, look_next);
   double leader_accel =
       (v_ref_next - v_ref) / control_step_s + c.leader_speed_gain_per_s * (v_ref - state_.leader.vx_mps);
   const lane_neighbor leader_ahead =

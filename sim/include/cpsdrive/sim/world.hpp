@@ -187,6 +187,8 @@ class world {
   static constexpr std::uint64_t sensor_stream_id = 0x5E45'0000ULL;
 
  private:
+  // profile_mps x weather factor, capped by the advisory at look_s: the one leader-target formula.
+  double leader_target_mps(double profile_mps, double look_s) const;
   // A car's place among the others: index 0 = ego, 1 = leader, 2 + i = traffic car i.
   struct car_slot {
     double s_m = 0.0;
