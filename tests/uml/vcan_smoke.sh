@@ -5,6 +5,7 @@ set -euo pipefail
 dev=${1:-vcan0}
 
 fail() { echo "vcan_smoke: FAIL: $*" >&2; exit 1; }
+. "$(dirname "$0")/wait_lib.sh"
 
 details=$(ip -details link show "$dev") || fail "no interface $dev"
 grep -qw vcan <<<"$details" || fail "$dev is not a vcan interface: $details"
@@ -20,15 +21,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 log=$work/candump.log
 
-# The rcvlist line count grows when candump has bound its socket: sending before that would
-# lose frames, and a fixed sleep is either slow or flaky.
-receivers_before=$(wc -l </proc/net/can/rcvlist_all)
-candump -L -n 3 "$dev" >"$log" &
-dump_pid=$!
-for _ in $(seq 100); do
-  [ "$(wc -l </proc/net/can/rcvlist_all)" -gt "$receivers_before" ] && break
-  sleep 0.05
-done
+# candump's socket must be bound before anything is sent (frames sent before that are lost).
+start_candump "$log" -L -n 3 "$dev"
+dump_pid=$candump_pid
 
 sent=(
   "123#DEADBEEF"                                          # classic, standard id
@@ -38,11 +33,9 @@ sent=(
 for frame in "${sent[@]}"; do cansend "$dev" "$frame"; done
 
 # candump exits by itself after 3 frames; the bounded wait turns a lost frame into a failure.
-for _ in $(seq 100); do
-  kill -0 "$dump_pid" 2>/dev/null || break
-  sleep 0.05
-done
-if kill -0 "$dump_pid" 2>/dev/null; then
+candump_running() { kill -0 "$dump_pid" 2>/dev/null; }
+candump_done() { ! candump_running; }
+if ! (wait_for "candump did not see 3 frames" candump_done) 2>/dev/null; then
   kill "$dump_pid"
   fail "candump did not see 3 frames; it logged: $(cat "$log")"
 fi

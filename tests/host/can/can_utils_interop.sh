@@ -8,17 +8,13 @@ cpsdrive=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "can_utils_interop: $*" >&2; exit 1; }
+. "$(dirname "$0")/../../uml/wait_lib.sh"
 frames() { awk '{print $2, $3}' "$1"; }  # interface and frame, without the timestamps
 # Starts can-dump in the background (pid in $dump) and waits until it says its socket is bound.
 start_dump() {
   "$cpsdrive" can-dump --interface vcan0 --count 4 --out "$1" 2> "$1.err" &
   dump=$!
-  i=0
-  until grep -q "can-dump: recording vcan0" "$1.err" 2>/dev/null; do
-    i=$((i + 1))
-    [ "$i" -lt 100 ] || fail "can-dump did not start: $(cat "$1.err")"
-    sleep 0.05
-  done
+  wait_for_line "$1.err" "can-dump: recording vcan0" "can-dump did not start"
 }
 
 # 1. cansend -> cpsdrive can-dump
@@ -33,9 +29,8 @@ frames "$work/ours.log" > "$work/ours.frames"
 cmp -s "$work/ours.frames" "$work/expected" || { cat "$work/ours.log"; fail "can-dump recorded something else than cansend sent"; }
 
 # 2. cpsdrive can-replay -> candump -L
-candump -L -n 4 vcan0 > "$work/theirs.log" &
-cd_pid=$!
-sleep 1  # candump has no "ready" signal; its socket is bound long before this
+start_candump "$work/theirs.log" -L -n 4 vcan0
+cd_pid=$candump_pid
 "$cpsdrive" can-replay --interface vcan0 --log "$work/ours.log" --speed 0 2>/dev/null
 wait "$cd_pid" || fail "candump exited with $?"
 frames "$work/theirs.log" > "$work/theirs.frames"

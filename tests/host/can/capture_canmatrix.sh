@@ -13,6 +13,7 @@ checker=$4
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "capture_canmatrix: $*" >&2; exit 1; }
+. "$(dirname "$0")/../../uml/wait_lib.sh"
 
 "$examples" > "$work/examples"
 count=$(wc -l < "$work/examples")
@@ -20,9 +21,8 @@ count=$(wc -l < "$work/examples")
 # A candump -L log of the example frames, for the project's sender to replay.
 awk '{printf "(0000000001.%06d) vcan0 %s\n", NR, $1}' "$work/examples" > "$work/to_send.log"
 
-candump -L -n "$count" vcan0 > "$work/captured.log" &
-capture=$!
-sleep 1  # candump has no "ready" signal; its socket is bound long before this
+start_candump "$work/captured.log" -L -n "$count" vcan0
+capture=$candump_pid
 "$cpsdrive" can-replay --interface vcan0 --log "$work/to_send.log" --speed 0 2>/dev/null
 wait "$capture" || fail "candump exited with $?"
 

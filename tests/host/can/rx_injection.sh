@@ -8,6 +8,7 @@ cpsdrive=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "rx_injection: $*" >&2; exit 1; }
+. "$(dirname "$0")/../../uml/wait_lib.sh"
 
 ego() { "$cpsdrive" can-encode --message SENSOR_EGO gear=4 speed=30 lateral_offset=-0.25 "alive_counter=$1"; }
 valid0=$(ego 0)
@@ -23,12 +24,7 @@ unknown="7AB#0011223344556677"
 
 "$cpsdrive" can-monitor --interface vcan0 --count 7 --max-delta 2 > "$work/verdicts" 2> "$work/monitor.err" &
 monitor=$!
-i=0
-until grep -q "listening on vcan0" "$work/monitor.err" 2>/dev/null; do
-  i=$((i + 1))
-  [ "$i" -lt 100 ] || fail "can-monitor did not start: $(cat "$work/monitor.err")"
-  sleep 0.05
-done
+wait_for_line "$work/monitor.err" "listening on vcan0" "can-monitor did not start"
 for f in "$valid0" "$valid0" "$valid1" "$bad_crc" "$seven_bytes" "$unknown" "$valid9"; do
   cansend vcan0 "$f"
 done

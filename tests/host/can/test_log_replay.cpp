@@ -6,9 +6,11 @@
 
 #include "cpsdrive/host/can/inproc_bus.hpp"
 #include "cpsdrive/host/can/log_replay.hpp"
+#include "run_until.hpp"
 
 using namespace cpsdrive::host::can;
 using namespace std::chrono_literals;
+using cpsdrive::test::run_until;
 
 TEST_CASE("a recorded log replays onto a bus frame for frame", "[can][log]") {
   boost::asio::io_context io;
@@ -26,8 +28,7 @@ TEST_CASE("a recorded log replays onto a bus frame for frame", "[can][log]") {
   fd.data[11] = 0x5A;
   const std::vector<frame> sent{make_frame(0x100, {1, 2}), make_frame(0x1FFFF, {3}, true), fd};
   for (const frame& f : sent) sender->async_send(f, {});
-  io.run_for(50ms);
-  CHECK(recorder.recorded() == 3);
+  run_until(io, [&] { return recorder.recorded() == 3; });
 
   std::istringstream in(text.str());
   const parsed_log log = read_log(in);
@@ -50,8 +51,7 @@ TEST_CASE("a recorded log replays onto a bus frame for frame", "[can][log]") {
     CHECK_FALSE(ec);
     replayed = n;
   });
-  io2.run_for(50ms);
-  CHECK(replayed == 3);
+  run_until(io2, [&] { return replayed == 3 && got.size() == 3; });
   REQUIRE(got.size() == 3);
   // Recorded in arbitration order: the extended id's base (0x1FFFF >> 18 = 0) beats 0x100.
   CHECK(log.entries[0].f == sent[1]);

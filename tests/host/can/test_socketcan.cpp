@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cpsdrive/host/can/socketcan_bus.hpp"
+#include "run_until.hpp"
 
 using namespace cpsdrive::host::can;
 using namespace std::chrono_literals;
@@ -32,17 +33,7 @@ socketcan_options on(const char* iface) {
   return o;
 }
 
-// Runs the io_context until done() or the wall-clock limit (then the test fails instead of hanging).
-void run_until(asio::io_context& io, const std::function<bool()>& done,
-               std::chrono::milliseconds limit = 2000ms) {
-  const auto end = std::chrono::steady_clock::now() + limit;
-  io.restart();
-  while (!done() && std::chrono::steady_clock::now() < end) {
-    io.run_for(5ms);
-    io.restart();
-  }
-  REQUIRE(done());
-}
+using cpsdrive::test::run_until;
 
 // Collects every frame the bus receives into `out`.
 void receive_frames(socketcan_bus& bus, std::vector<frame>& out) {

@@ -177,18 +177,19 @@ TEST_CASE("scr server keeps ticking in its own thread while the client stays sil
   c.send("SCR(init)", srv.port());
   std::thread server([&] { srv.run(); });
   REQUIRE(c.receive(2s) == identified);
-  // No answers at all: states keep coming, one per timeout.
+  // No answers at all: states keep coming, one per timeout. Wait for four of them (the first three
+  // answers then timed out); the 30 s limit only turns a hang into a failure.
   int states = 0;
-  const auto until = std::chrono::steady_clock::now() + 300ms;
-  while (std::chrono::steady_clock::now() < until) {
-    if (const auto d = c.receive(100ms)) {
+  const auto limit = std::chrono::steady_clock::now() + 30s;
+  while (states < 4 && std::chrono::steady_clock::now() < limit) {
+    if (const auto d = c.receive(1s)) {
       expect_state(d);
       ++states;
     }
   }
   srv.stop();
   server.join();
-  CHECK(states >= 3);
+  CHECK(states == 4);
   CHECK(srv.stats().timeouts >= 3);
   CHECK(srv.stats().steps >= 3);
   // After stop(): ***shutdown*** (possibly behind a last state).
