@@ -190,7 +190,10 @@ struct batch_step_job {
   std::size_t blocks;
 };
 
-// Block `task` of `blocks` contiguous, nearly equal blocks: the same split for every call.
+// Block `task` of `blocks` contiguous, nearly equal blocks: the same split for every call, so each env
+// stays on one thread and its state in that core's cache (handing envs to whichever thread is free
+// balanced the odd costly reset but moved every env's cache lines between the cores: 1.46x on two
+// threads against 1.72x for fixed blocks). Which thread steps an env never changes its result.
 void step_block(void* context, std::size_t task) {
   const auto& job = *static_cast<const batch_step_job*>(context);
   const std::size_t n = job.envs.size();

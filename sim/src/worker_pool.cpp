@@ -4,6 +4,16 @@
 #include <stdexcept>
 
 namespace cpsdrive::sim::detail {
+namespace {
+
+// A hint to the core that this is a spin-wait (lets the other hyperthread run, saves power).
+inline void spin_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+}  // namespace
 
 worker_pool::worker_pool(std::size_t tasks) : errors_(tasks) {
   if (tasks < 1) throw std::invalid_argument("cpsdrive::sim worker_pool: needs at least one task");
@@ -23,13 +33,16 @@ worker_pool::~worker_pool() {
 void worker_pool::work(std::size_t task) {
   std::uint64_t seen = 0;
   for (;;) {
+    for (unsigned i = 0; i < spin_limit && generation_.load(std::memory_order_acquire) == seen; ++i) {
+      spin_pause();
+    }
     task_fn fn = nullptr;
     void* context = nullptr;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      start_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      start_.wait(lock, [&] { return stop_ || generation_.load(std::memory_order_relaxed) != seen; });
       if (stop_) return;
-      seen = generation_;
+      seen = generation_.load(std::memory_order_relaxed);
       fn = fn_;
       context = context_;
     }
@@ -38,9 +51,9 @@ void worker_pool::work(std::size_t task) {
     } catch (...) {
       errors_[task] = std::current_exception();
     }
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      if (--pending_ == 0) done_.notify_one();
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      const std::lock_guard<std::mutex> lock(mutex_);  // so the notify cannot fall between check and wait
+      done_.notify_one();
     }
   }
 }
@@ -51,8 +64,8 @@ void worker_pool::run(task_fn fn, void* context) {
     const std::lock_guard<std::mutex> lock(mutex_);
     fn_ = fn;
     context_ = context;
-    pending_ = threads_.size();
-    ++generation_;
+    pending_.store(threads_.size(), std::memory_order_relaxed);
+    generation_.fetch_add(1, std::memory_order_release);
   }
   start_.notify_all();
   try {
@@ -60,9 +73,10 @@ void worker_pool::run(task_fn fn, void* context) {
   } catch (...) {
     errors_[0] = std::current_exception();
   }
+  for (unsigned i = 0; i < spin_limit && pending_.load(std::memory_order_acquire) != 0; ++i) spin_pause();
   {
     std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [&] { return pending_ == 0; });
+    done_.wait(lock, [&] { return pending_.load(std::memory_order_acquire) == 0; });
   }
   for (const std::exception_ptr& e : errors_) {
     if (e) std::rethrow_exception(e);

@@ -2,8 +2,14 @@
 // (task 0 on the calling thread), for platoon_env_batch. Persistent threads, because a batch step is
 // a few hundred microseconds and starting threads per call would cost a good part of that. No heap
 // allocation per call (a function pointer and a context pointer, not std::function).
+//
+// Hand-over: a batch step of 64 envs takes about 140 us, and a futex wake-up plus the wait for the
+// other thread's end cost tens of microseconds each on a VM, which halved the gain of the second
+// thread. So both sides first spin on atomics for a bounded time (spin_limit) and only then block on
+// the condition variables; a machine whose second core is busy pays at most that spin per call.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -37,8 +43,11 @@ class worker_pool {
   std::mutex mutex_;
   std::condition_variable start_;
   std::condition_variable done_;
-  std::uint64_t generation_ = 0;  // bumped by run(); a worker runs once per generation
-  std::size_t pending_ = 0;       // workers still running the current generation
+  // Spin iterations (pause instructions: tens to about a hundred microseconds) before a side blocks.
+  static constexpr unsigned spin_limit = 4096;
+
+  std::atomic<std::uint64_t> generation_{0};  // bumped by run(); a worker runs once per generation
+  std::atomic<std::size_t> pending_{0};       // workers still running the current generation
   bool stop_ = false;
   task_fn fn_ = nullptr;
   void* context_ = nullptr;
