@@ -194,18 +194,18 @@ void socketcan_bus::try_send() {
     return;
   }
   const int err = n < 0 ? errno : EIO;
-  std::weak_ptr<bool> alive = alive_;
+  // Both waits below end the same way: try again, or fail the send with the wait's error.
+  const auto retry = [this, alive = std::weak_ptr<bool>(alive_)](const boost::system::error_code& ec) {
+    if (alive.expired()) return;
+    if (ec) {
+      ++stats_.tx_failed;
+      finish_send(ec);
+    } else {
+      try_send();
+    }
+  };
   if (err == EAGAIN || err == EWOULDBLOCK) {
-    descriptor_.async_wait(asio::posix::stream_descriptor::wait_write,
-                           [this, alive](const boost::system::error_code& ec) {
-                             if (alive.expired()) return;
-                             if (ec) {
-                               ++stats_.tx_failed;
-                               finish_send(ec);
-                             } else {
-                               try_send();
-                             }
-                           });
+    descriptor_.async_wait(asio::posix::stream_descriptor::wait_write, retry);
     return;
   }
   if (err == ENOBUFS) {
@@ -218,15 +218,7 @@ void socketcan_bus::try_send() {
     ++stats_.tx_retries;
     backoff_timer_.expires_after(op.backoff);
     op.backoff = std::min(op.backoff * 2, options_.max_backoff);
-    backoff_timer_.async_wait([this, alive](const boost::system::error_code& ec) {
-      if (alive.expired()) return;
-      if (ec) {
-        ++stats_.tx_failed;
-        finish_send(ec);
-      } else {
-        try_send();
-      }
-    });
+    backoff_timer_.async_wait(retry);
     return;
   }
   ++stats_.tx_failed;
