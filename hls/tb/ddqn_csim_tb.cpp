@@ -20,9 +20,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "cpsdrive/base/atomic_file.hpp"
 #include "cpsdrive/golden/ddqn_float.hpp"
 #include "cpsdrive/golden/error_bound.hpp"
 #include "cpsdrive/golden/fixed_bridge.hpp"
@@ -332,16 +334,18 @@ int main(int argc, char** argv) {
       E::total_bram18(), E::lutram_bits() / 1000);
 
   if (!opt.dump_path.empty()) {
-    const std::string tmp = opt.dump_path + ".tmp";
-    std::FILE* f = std::fopen(tmp.c_str(), "w");
-    bool ok = f != nullptr;
-    for (std::size_t k = 0; ok && k < dump.size(); ++k)
-      ok = std::fprintf(f, "%llx\n", static_cast<unsigned long long>(dump[k])) > 0;
-    ok = (f != nullptr && std::fclose(f) == 0) && ok;
-    ok = ok && std::rename(tmp.c_str(), opt.dump_path.c_str()) == 0;
-    log.check(ok, "raw results written",
-              ok ? opt.dump_path + " (" + std::to_string(dump.size()) + " words)"
-                 : "cannot write " + opt.dump_path);
+    // Atomically (base's rule: temp file + rename, a device or FIFO written in place, a directory
+    // refused), and the reason of a failure in the report.
+    std::string why;
+    try {
+      base::atomic_file f(opt.dump_path, "--dump");
+      for (const long long word : dump) std::fprintf(f.get(), "%llx\n", static_cast<unsigned long long>(word));
+      f.commit();
+    } catch (const std::runtime_error& e) {
+      why = e.what();
+    }
+    log.check(why.empty(), "raw results written",
+              why.empty() ? opt.dump_path + " (" + std::to_string(dump.size()) + " words)" : why);
   }
 
   std::fprintf(log.text, "%s: %d check(s) failed\n", log.failures == 0 ? "PASS" : "FAIL", log.failures);

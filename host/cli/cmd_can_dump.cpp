@@ -33,15 +33,15 @@ int run_can_dump(const dump_options& d) {
   const double seconds = d.seconds;
   const std::string& out_path = d.out_path;
 
+  // The interface first: a command that cannot record must not have truncated an existing log.
+  boost::asio::io_context io;
+  host::can::socketcan_bus bus(io, o);
   std::ofstream file;
   if (out_path != "-") {
     file.open(out_path);
     if (!file) throw std::runtime_error("cannot open '" + out_path + "' for writing");
   }
   std::ostream& out = out_path == "-" ? std::cout : file;
-
-  boost::asio::io_context io;
-  host::can::socketcan_bus bus(io, o);
   host::can::log_writer writer(out);
   boost::asio::signal_set signals(io, SIGINT, SIGTERM);
   signals.async_wait([&](const boost::system::error_code&, int) { io.stop(); });

@@ -13,3 +13,8 @@ add_dependencies(cli_tests cpsdrive cpsdrive-hls-csim cpsdrive-hls-estimate)
 # `cpsdrive scr-server --json` driven by a plain UDP client: the counters at shutdown as JSON.
 cpsdrive_add_program_test(scr_server_json LABEL cli
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scr_server_json.py $<TARGET_FILE:cpsdrive>)
+
+# Output files: a refused run leaves the old output, modes are kept, FIFOs stay FIFOs, directories are
+# refused, no temp file is left (base/include/cpsdrive/base/atomic_file.hpp).
+cpsdrive_add_program_test(outputs_are_safe LABEL cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_are_safe.sh $<TARGET_FILE:cpsdrive> $<TARGET_FILE:cpsdrive-hls-csim>)
