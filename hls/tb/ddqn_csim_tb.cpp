@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -131,6 +132,13 @@ options parse(int argc, char** argv) {
     std::exit(2);
   }
   if (!perturb.empty()) parse_perturbation(perturb, o.perturb_index, o.perturb_delta);
+  // An index past the last Q-value would perturb nothing and let the run pass: refuse it.
+  const long q_values = static_cast<long>(o.n_states) * DDQN_N_ACTIONS;
+  if (o.perturb_index >= q_values) {
+    std::fprintf(stderr, "%s: --perturb-golden: index %ld is past the last Q-value (%u states x %u actions = %ld)\n",
+                 program, o.perturb_index, o.n_states, DDQN_N_ACTIONS, q_values);
+    std::exit(2);
+  }
   return o;
 }
 
@@ -201,23 +209,43 @@ int main(int argc, char** argv) {
   golden::ddqn_float<float> ref(golden::to_float_params<float>(host.online));
   const double bound = golden::q_error_bound<C>(host.online);
 
-  // Raw results for --dump, written once at the end (temporary file, then rename).
-  std::vector<long long> dump;
+  // Raw results for --dump, streamed into the atomic file as they come (memory stays flat whatever
+  // --states is) and committed at the end: the target is untouched until the whole run is written.
+  std::unique_ptr<base::atomic_file> dump;
+  std::size_t dump_words = 0;
+  std::string dump_error;
+  const auto dump_word = [&](long long word) {
+    if (!dump) return;
+    std::fprintf(dump->get(), "%llx\n", static_cast<unsigned long long>(word));
+    ++dump_words;
+  };
+  if (!opt.dump_path.empty()) {
+    try {
+      dump = std::make_unique<base::atomic_file>(opt.dump_path, "--dump");
+    } catch (const std::runtime_error& e) {
+      dump_error = e.what();
+    }
+  }
 
   // 2. Forward pass against the golden model over many random states.
   golden::splitmix64 rng(opt.seed ^ 0x5EEDu);
   double max_err = 0.0, sum_err = 0.0;
-  unsigned agree = 0, worst_state = 0;
+  unsigned agree = 0, worst_state = 0, non_finite = 0;
   golden_net::vector x;
   for (unsigned n = 0; n < opt.n_states; ++n) {
     random_state(rng, acc.state[0], x);
     acc.run(hls::DDQN_OP_INFER);
     golden_net::vector q_ref = ref.online().forward(x);
-    for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k) dump.push_back(hls::to_raw_bits(acc.q[k]));
+    for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k) dump_word(hls::to_raw_bits(acc.q[k]));
     for (unsigned k = 0; k < DDQN_N_ACTIONS; ++k) {
       if (static_cast<long>(n * DDQN_N_ACTIONS + k) == opt.perturb_index)
         q_ref[k] += static_cast<float>(opt.perturb_delta);
       const double err = std::fabs(acc.q[k].to_double() - q_ref[k]);
+      // A NaN or infinite difference compares false with everything: counted, and it fails the check.
+      if (!std::isfinite(err)) {
+        ++non_finite;
+        continue;
+      }
       sum_err += err;
       if (err > max_err) {
         max_err = err;
@@ -227,8 +255,9 @@ int main(int argc, char** argv) {
     agree += (golden::argmax(q_ref) == acc.greedy) ? 1u : 0u;
   }
   const double agreement = static_cast<double>(agree) / opt.n_states;
-  log.check(max_err <= bound, "forward: max |Q - Q_float|",
-            fmt("%.6f (bound %.4f, worst state %.0f)", max_err, bound, worst_state));
+  log.check(max_err <= bound && non_finite == 0, "forward: max |Q - Q_float|",
+            non_finite == 0 ? fmt("%.6f (bound %.4f, worst state %.0f)", max_err, bound, worst_state)
+                            : fmt("%.0f differences are NaN or infinite", non_finite));
   std::fprintf(log.text, "         mean |Q - Q_float| %.6f over %u states x %u actions\n",
                sum_err / (opt.n_states * DDQN_N_ACTIONS), opt.n_states, DDQN_N_ACTIONS);
   log.check(agreement >= 0.99, "forward: argmax agreement", fmt("%.4f%% (need >= 99%%)", 100.0 * agreement));
@@ -263,8 +292,8 @@ int main(int argc, char** argv) {
   // Compare the stepped weights through the image the accelerator stores.
   acc.run(hls::DDQN_OP_STORE_WEIGHTS);
   log.check(acc.status == hls::DDQN_ST_OK, "store weight image", hls::ddqn_status_name(acc.status));
-  dump.insert(dump.end(), acc.image.begin(), acc.image.end());
-  dump.push_back(hls::to_raw_bits(acc.loss));
+  for (const auto word : acc.image) dump_word(word);
+  dump_word(hls::to_raw_bits(acc.loss));
   hls::ddqn_core<C> stepped{};
   hls::load_weight_image<C>(stepped, acc.image.data(), DDQN_IMAGE_WORDS);
   const auto fixed_w = golden::to_float_params<double>(stepped.online_master);
@@ -334,18 +363,16 @@ int main(int argc, char** argv) {
       E::total_bram18(), E::lutram_bits() / 1000);
 
   if (!opt.dump_path.empty()) {
-    // Atomically (base's rule: temp file + rename, a device or FIFO written in place, a directory
-    // refused), and the reason of a failure in the report.
-    std::string why;
-    try {
-      base::atomic_file f(opt.dump_path, "--dump");
-      for (const long long word : dump) std::fprintf(f.get(), "%llx\n", static_cast<unsigned long long>(word));
-      f.commit();
-    } catch (const std::runtime_error& e) {
-      why = e.what();
+    // base's rule: temp file + rename, a device or FIFO written in place, a directory refused.
+    if (dump) {
+      try {
+        dump->commit();
+      } catch (const std::runtime_error& e) {
+        dump_error = e.what();
+      }
     }
-    log.check(why.empty(), "raw results written",
-              why.empty() ? opt.dump_path + " (" + std::to_string(dump.size()) + " words)" : why);
+    log.check(dump_error.empty(), "raw results written",
+              dump_error.empty() ? opt.dump_path + " (" + std::to_string(dump_words) + " words)" : dump_error);
   }
 
   std::fprintf(log.text, "%s: %d check(s) failed\n", log.failures == 0 ? "PASS" : "FAIL", log.failures);

@@ -15,7 +15,7 @@ set eigen    [expr {[info exists ::env(EIGEN_INCLUDE)]     ? $::env(EIGEN_INCLUD
 set tb_deps  [expr {[info exists ::env(TB_DEPS_INCLUDE)]   ? $::env(TB_DEPS_INCLUDE)   : "/usr/include"}]
 
 set kernel_flags "-std=c++17 -Ihls/include -DCPSDRIVE_USE_AP_FIXED=1"
-set tb_flags     "$kernel_flags -Ihls/golden/include -I$eigen -idirafter $tb_deps"
+set tb_flags     "$kernel_flags -Ihls/golden/include -Ihls/tools/include -Ibase/include -I$eigen -idirafter $tb_deps"
 
 open_project -reset build/vitis_hls/ddqn
 set_top ddqn_top

@@ -90,3 +90,12 @@ cpsdrive_add_expected_failure(csim_testbench_rejects_bad_flag LABEL hls
 cpsdrive_add_expected_failure(csim_testbench_rejects_negative_count LABEL hls
   REGEX "--states: value '-5' is not a whole number"
   COMMAND $<TARGET_FILE:cpsdrive-hls-csim> --states -5)
+# A golden value pushed to infinity gives a non-finite difference, which compares false with any
+# bound: the test bench must count it as a failure, not skip past it (issue 9).
+cpsdrive_add_expected_failure(csim_testbench_fails_on_non_finite_difference LABEL hls
+  REGEX "\\[FAIL\\] forward: max \\|Q - Q_float\\| +1 differences are NaN or infinite"
+  COMMAND $<TARGET_FILE:cpsdrive-hls-csim> --states 200 --perturb-golden 0:1e300)
+# A perturbation past the last Q-value would perturb nothing: refused (exit 2), not a silent pass.
+cpsdrive_add_expected_failure(csim_testbench_rejects_perturbation_past_the_end LABEL hls
+  REGEX "--perturb-golden: index 1800 is past the last Q-value \\(200 states x 9 actions = 1800\\)"
+  COMMAND $<TARGET_FILE:cpsdrive-hls-csim> --states 200 --perturb-golden 1800:1)
