@@ -31,6 +31,14 @@ struct drive_options {
   bool json = false;
 };
 
+// Why an episode stopped before its steps: the world's terminating events of the last step.
+const char* end_reason(const sim::demonstration_summary& s) {
+  if (s.collided && s.left_road) return "collision and off road";
+  if (s.collided) return "collision";
+  if (s.left_road) return "off road";
+  return "terminated";
+}
+
 int run_drive(const drive_options& o) {
   sim::env_config cfg;
   cfg.world.track_name = o.track;
@@ -68,17 +76,21 @@ int run_drive(const drive_options& o) {
                 {"total_reward", s.total_reward},
                 {"lane_changes", s.driver_lane_changes},
                 {"collided", s.collided},
+                {"left_road", s.left_road},
                 {"terminated_early", s.terminated},
+                {"end_reason", s.terminated ? end_reason(s) : "steps"},
                 {"log_path", o.out},
                 {"wall_seconds", wall_s},
                 {"steps_per_second", wall_s > 0.0 ? s.steps / wall_s : 0.0}});
   } else {
     std::cout << "drive: " << s.steps << " steps (" << s.conditions << "), " << s.distance_m / 1000.0
               << " km, total reward " << s.total_reward << ", lane changes " << s.driver_lane_changes
-              << (s.collided ? ", COLLIDED" : ", no collision")
-              << (s.terminated ? ", episode ended early" : "") << "; log " << o.out << std::endl;
+              << (s.collided ? ", COLLIDED" : ", no collision") << (s.left_road ? ", LEFT THE ROAD" : "")
+              << (s.terminated ? std::string(", episode ended early: ") + end_reason(s) : std::string())
+              << "; log " << o.out << std::endl;
   }
-  return s.collided ? exit_failure : exit_ok;
+  // The reference driver failing its one job (a crash, or the road left) is a failed run.
+  return s.collided || s.left_road ? exit_failure : exit_ok;
 }
 
 command_runner setup_drive(CLI::App& app) {
@@ -86,7 +98,8 @@ command_runner setup_drive(CLI::App& app) {
   option_set opts(app);
   opts.footer(
       "Lets the reference driver drive one episode and writes it as a demonstration log (CSV, one row\n"
-      "per 20 ms step, written atomically). Exit 1 if the car collided. See docs/sim-reference-driver.md.");
+      "per 20 ms step, written atomically). Exit 1 if the car collided or left the road.\n"
+      "See docs/sim-reference-driver.md.");
   opts.choice("--track", o->track, sim::builtin_track_names(), "NAME", "built-in track");
   opts.whole_number("--seed", o->seed, "N", "episode seed (traffic, leader profile, random conditions)");
   opts.choice("--weather", o->weather, {"clear", "rain", "fog", "random"}, "W",

@@ -43,6 +43,7 @@ demonstration_summary record_demonstration(platoon_env& env, reference_driver& d
     ++summary.steps;
     summary.total_reward += r.reward;
     summary.collided = summary.collided || r.info.collision;
+    summary.left_road = summary.left_road || r.info.off_road;
     if (progress && progress_every > 0 && summary.steps % progress_every == 0) progress(summary.steps, steps);
     if (r.terminated || r.truncated) {
       summary.terminated = r.terminated;

@@ -99,3 +99,7 @@ cpsdrive_add_expected_failure(csim_testbench_fails_on_non_finite_difference LABE
 cpsdrive_add_expected_failure(csim_testbench_rejects_perturbation_past_the_end LABEL hls
   REGEX "--perturb-golden: index 1800 is past the last Q-value \\(200 states x 9 actions = 1800\\)"
   COMMAND $<TARGET_FILE:cpsdrive-hls-csim> --states 200 --perturb-golden 1800:1)
+# A NaN delta would make every comparison false: refused on the command line.
+cpsdrive_add_expected_failure(csim_testbench_rejects_nan_perturbation LABEL hls
+  REGEX "--perturb-golden: expected INDEX:DELTA, got '0:nan'"
+  COMMAND $<TARGET_FILE:cpsdrive-hls-csim> --states 200 --perturb-golden 0:nan)

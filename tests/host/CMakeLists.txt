@@ -49,6 +49,12 @@ cpsdrive_add_program_test(drive_writes_demonstration LABEL cli
 cpsdrive_add_expected_failure(drive_rejects_unwritable_path LABEL cli
   REGEX "no-such-folder/x\\.csv': cannot create .*No such file or directory"
   COMMAND $<TARGET_FILE:cpsdrive> drive --steps 10 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/no-such-folder/x.csv)
+# An episode the reference driver ends off the road (a 0.6 s actuation delay on the road course, seed
+# 0: off the road at step 583) exits 1 and says why (issue 9: it used to exit 0, "episode ended early").
+cpsdrive_add_expected_failure(drive_off_road_exits_1_with_the_reason LABEL cli
+  REGEX "LEFT THE ROAD, episode ended early: off road"
+  COMMAND $<TARGET_FILE:cpsdrive> drive --steps 3000 --quiet --delay 30 --track road
+          --out ${CMAKE_CURRENT_BINARY_DIR}/off-road.csv)
 cpsdrive_add_expected_failure(drive_rejects_bad_delay LABEL cli
   REGEX "--delay: value 51 not in range \\[0, 50\\]"
   COMMAND $<TARGET_FILE:cpsdrive> drive --delay 51)

@@ -23,6 +23,7 @@ struct demonstration_summary {
   int steps = 0;
   bool terminated = false;  // collision / off road ended the episode early
   bool collided = false;
+  bool left_road = false;  // the ego's centre left the road at some step
   double distance_m = 0.0;  // ego odometer
   double total_reward = 0.0;
   int driver_lane_changes = 0;
