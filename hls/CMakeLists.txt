@@ -38,7 +38,7 @@ cpsdrive_warnings(cpsdrive-hls-csim)
 
 # The analytic FPGA estimate of the default network, as a table.
 add_executable(cpsdrive-hls-estimate tools/fpga_estimate_main.cpp)
-target_link_libraries(cpsdrive-hls-estimate PRIVATE cpsdrive_hls_tools CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(cpsdrive-hls-estimate PRIVATE cpsdrive_hls_tools cpsdrive_base CLI11::CLI11 nlohmann_json::nlohmann_json)
 cpsdrive_warnings(cpsdrive-hls-estimate)
 
 # Google Benchmark program of hls/: fixed-point kernel against the float model (docs/hls-kernel.md).

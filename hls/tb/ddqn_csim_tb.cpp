@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "cpsdrive/base/atomic_file.hpp"
+#include "cpsdrive/base/stdout_check.hpp"
 #include "cpsdrive/golden/ddqn_float.hpp"
 #include "cpsdrive/golden/error_bound.hpp"
 #include "cpsdrive/golden/fixed_bridge.hpp"
@@ -411,5 +412,5 @@ int main(int argc, char** argv) {
                                 {"pass", log.failures == 0}};
     std::printf("%s\n", doc.dump(2).c_str());
   }
-  return log.failures == 0 ? 0 : 1;
+  return base::exit_code_after_stdout(log.failures == 0 ? 0 : 1, program);
 }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cpsdrive/base/stdout_check.hpp"
 #include "cpsdrive/hls_tools/fpga_estimate.hpp"
 
 namespace {
@@ -104,5 +105,5 @@ int main(int argc, char** argv) {
   } else {
     print_table();
   }
-  return 0;
+  return cpsdrive::base::exit_code_after_stdout(0, "cpsdrive-hls-estimate");
 }

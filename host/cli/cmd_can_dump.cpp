@@ -67,6 +67,8 @@ int run_can_dump(const dump_options& d) {
   std::cerr << "can-dump: recording " << o.interface << std::endl;
   io.run();
   if (failure) throw std::runtime_error("receive on " + o.interface + " failed: " + failure.message());
+  out.flush();
+  if (!out) throw std::runtime_error("cannot write the log '" + out_path + "' (disk full?)");
   std::cerr << "can-dump: " << writer.written() << " frames from " << o.interface << ", "
             << bus.stats().rx_dropped << " dropped by the kernel" << std::endl;
   return exit_ok;

@@ -11,6 +11,7 @@
 
 #include "cli/args.hpp"
 #include "cli/command.hpp"
+#include "cpsdrive/base/stdout_check.hpp"
 
 namespace cpsdrive::cli {
 namespace {
@@ -58,7 +59,9 @@ std::vector<command> registered_commands() {
 
 }  // namespace cpsdrive::cli
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_cli(int argc, char** argv) {
   using namespace cpsdrive::cli;
   CLI::App app{"cpsdrive: FPGA autonomous-driving ECU platform, host side.", "cpsdrive"};
   app.footer(
@@ -137,4 +140,11 @@ int main(int argc, char** argv) {
     std::cerr << program << ": error: " << e.what() << "\n";
     return exit_failure;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Help, figures and JSON all go to stdout: a run whose stdout could not be written has failed.
+  return cpsdrive::base::exit_code_after_stdout(run_cli(argc, argv), "cpsdrive");
 }

@@ -18,3 +18,8 @@ cpsdrive_add_program_test(scr_server_json LABEL cli
 # refused, no temp file is left (base/include/cpsdrive/base/atomic_file.hpp).
 cpsdrive_add_program_test(outputs_are_safe LABEL cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_are_safe.sh $<TARGET_FILE:cpsdrive> $<TARGET_FILE:cpsdrive-hls-csim>)
+
+# Standard output that cannot be written (/dev/full, closed): every program fails with a message.
+cpsdrive_add_program_test(stdout_errors_fail LABEL cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stdout_errors_fail.sh $<TARGET_FILE:cpsdrive> $<TARGET_FILE:cpsdrive-hls-csim>
+          $<TARGET_FILE:cpsdrive-hls-estimate>)
