@@ -135,25 +135,42 @@ int run_can_encode(const encode_options& e) {
     if (name == d.name) m = &d;
   }
   if (m == nullptr) throw usage_error("--message: unknown message '" + name + "'");  // one_of() checked it
+  // Every assignment is checked on its own, so an error names the signal, and the value's range and
+  // the E2E fields are the command line's problem (exit 2), never a late encoder failure.
   double values[fw::max_signals_per_message] = {};
+  bool given[fw::max_signals_per_message] = {};
   for (const std::string& assignment : e.assignments) {
     const std::string_view a = assignment;
     const auto eq = a.find('=');
     if (eq == std::string_view::npos)
       throw usage_error("expected signal=value, got '" + std::string(a) + "'");
-    const std::string_view signal = a.substr(0, eq);
+    const std::string signal(a.substr(0, eq));
     const std::string_view text = a.substr(eq + 1);
     int index = -1;
     for (std::uint8_t i = 0; i < m->signal_count; ++i) {
       if (signal == fw::signal_table[m->first_signal + i].name) index = i;
     }
-    if (index < 0) throw usage_error(name + " has no signal '" + std::string(signal) + "'");
+    if (index < 0) throw usage_error(name + " has no signal '" + signal + "'");
+    if (m->e2e && index == 0) {
+      throw usage_error(name + "." + signal + " is the E2E CRC, computed from the other signals: leave it out");
+    }
+    if (given[index]) throw usage_error(name + "." + signal + " is given twice");
     double v = 0.0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
     if (ec != std::errc{} || end != text.data() + text.size()) {
-      throw usage_error("signal '" + std::string(signal) + "': '" + std::string(text) + "' is not a number");
+      throw usage_error(name + "." + signal + ": '" + std::string(text) + "' is not a number");
+    }
+    const fw::signal_desc& desc = fw::signal_table[m->first_signal + index];
+    std::int64_t raw = 0;
+    const fw::codec_status st = fw::signal_phys_to_raw(desc, v, true, &raw);
+    if (st != fw::codec_status::ok) {
+      char range[96];
+      std::snprintf(range, sizeof range, "[%g, %g]", desc.min, desc.max);
+      throw usage_error(name + "." + signal + ": " + std::string(text) + " is outside its range " + range + " (" +
+                        fw::codec_status_name(st) + ")");
     }
     values[index] = v;
+    given[index] = true;
   }
   fw::can_frame frame{};
   const fw::codec_status s = fw::encode_message(m->id, values, m->signal_count, &frame);

@@ -64,7 +64,7 @@ cpsdrive_add_expected_failure(can_encode_unknown_signal LABEL can
   REGEX "SENSOR_EGO has no signal 'bogus'"
   COMMAND $<TARGET_FILE:cpsdrive> can-encode --message SENSOR_EGO bogus=1)
 cpsdrive_add_expected_failure(can_encode_out_of_range LABEL can
-  REGEX "SENSOR_EGO: cannot encode: OUT_OF_RANGE"
+  REGEX "SENSOR_EGO.speed: 300 is outside its range"
   COMMAND $<TARGET_FILE:cpsdrive> can-encode --message SENSOR_EGO speed=300)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/bench.cmake)

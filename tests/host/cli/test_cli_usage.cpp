@@ -126,6 +126,16 @@ TEST_CASE("bad command lines exit 2 with the option and the value named on stder
       {{"scr-server", "3001"}, "cpsdrive scr-server: unexpected argument '3001'"},
       {{"can-replay"}, "cpsdrive can-replay: --log is required"},
       {{"can-encode", "speed=3"}, "cpsdrive can-encode: --message is required"},
+      // can-encode's signal assignments: each error names the message and the signal (issue 9)
+      {{"can-encode", "--message", "SENSOR_EGO", "speed=300"},
+       "cpsdrive can-encode: SENSOR_EGO.speed: 300 is outside its range [0, 100] (OUT_OF_RANGE)"},
+      {{"can-encode", "--message", "ACTUATION", "steer=1", "steer=0"},
+       "cpsdrive can-encode: ACTUATION.steer is given twice"},
+      {{"can-encode", "--message", "ACTUATION", "crc=5"},
+       "cpsdrive can-encode: ACTUATION.crc is the E2E CRC, computed from the other signals: leave it out"},
+      {{"can-encode", "--message", "ACTUATION", "steer=abc"},
+       "cpsdrive can-encode: ACTUATION.steer: 'abc' is not a number"},
+      {{"can-encode", "--message", "ACTUATION", "steer"}, "cpsdrive can-encode: expected signal=value, got 'steer'"},
       // unknown commands
       {{"teleport"}, "cpsdrive: unknown command 'teleport'"},
       {{"--bogus"}, "cpsdrive: unknown option '--bogus' (see cpsdrive --help)"},
