@@ -2,6 +2,8 @@
 option(CPSDRIVE_BUILD_TESTS "Build the Catch2 test suites and register them with CTest" ON)
 option(CPSDRIVE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CPSDRIVE_SANITIZE "Build project code with AddressSanitizer and UBSan" OFF)
+# The libFuzzer build (scripts/fuzz.sh, docs/fuzzing.md): clang only, its own build folder.
+option(CPSDRIVE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; project code instrumented)" OFF)
 option(CPSDRIVE_WERROR "Treat warnings in project code as errors" ON)
 
 # The HLS kernel compiles against the project's own bit-accurate fixed-point type by default.

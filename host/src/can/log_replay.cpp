@@ -9,7 +9,7 @@ namespace cpsdrive::host::can {
 
 log_replayer::log_replayer(boost::asio::io_context& io, bus& target, std::vector<log_entry> entries,
                            replay_options options)
-    : io_(io), target_(target), options_(std::move(options)), timer_(io) {
+    : target_(target), options_(std::move(options)), timer_(io) {
   if (!std::isfinite(options_.speed) || options_.speed < 0.0) {
     throw std::invalid_argument("log_replayer: speed must be finite and >= 0");
   }

@@ -31,7 +31,6 @@ class log_replayer {
  private:
   void next();
 
-  boost::asio::io_context& io_;
   bus& target_;
   std::vector<log_entry> entries_;
   replay_options options_;
