@@ -3,7 +3,7 @@
 // from frame to frame within one input. Input: byte 0 picks max_delta (1..14); then records of 11
 // bytes, one frame each: id (2 bytes, little-endian, masked to 11 bits), dlc (0..15, clamped to 8
 // like a controller), 8 data bytes. Properties: no crash or UB; an accepted protected frame had a
-// usable E2E status and its values re-encode into a frame that decodes to the same values.
+// usable E2E status and its values re-encode into a frame that decodes to the same values (but the CRC).
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -43,7 +43,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(fw::encode_message(frame.id, values, res.message->signal_count, &again) == fw::codec_status::ok);
     double values2[fw::max_signals_per_message] = {};
     FUZZ_CHECK(fw::decode_message(again, values2, res.message->signal_count) == fw::codec_status::ok);
-    for (std::size_t i = 0; i < res.message->signal_count; ++i) FUZZ_CHECK(values2[i] == values[i]);
+    // The CRC (signal 0 of a protected message) is recomputed and differs when the received frame
+    // had bits set that no signal covers: every other value survives.
+    for (std::size_t i = res.message->e2e ? 1 : 0; i < res.message->signal_count; ++i) {
+      FUZZ_CHECK(values2[i] == values[i]);
+    }
   }
   return 0;
 }

@@ -1,7 +1,9 @@
 // Fuzz target: the simulator's plain-text track format (sim/track_text, docs/sim-track.md).
 // Properties: bad input only ever throws track_error (any other exception, a crash or UB is a
-// finding); a parsed spec prints with to_text() into text that parses back and prints identically;
+// finding); a parsed spec prints with to_text() into text that parses back to the same spec (within
+// rounding);
 // a spec that builds into a track rebuilds from its text.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -28,7 +30,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     reparsed = false;
   }
   FUZZ_CHECK(reparsed);  // to_text() of a parsed spec parses
-  FUZZ_CHECK(sim::to_text(again) == printed);
+  // The text holds radius and angle, the spec length and curvature: a round trip keeps them within
+  // rounding (docs/sim-track.md: 1e-14 relative), but not always to the last bit (docs/fuzzing.md).
+  FUZZ_CHECK(again.name == spec.name && again.lanes == spec.lanes && again.segments.size() == spec.segments.size());
+  const auto close = [](double a, double b) { return std::fabs(a - b) <= 1e-12 * std::fmax(std::fabs(a), std::fabs(b)); };
+  FUZZ_CHECK(close(again.lane_width_m, spec.lane_width_m));
+  for (std::size_t i = 0; i < spec.segments.size(); ++i) {
+    FUZZ_CHECK(close(again.segments[i].length_m, spec.segments[i].length_m));
+    FUZZ_CHECK(close(again.segments[i].curvature_per_m, spec.segments[i].curvature_per_m));
+  }
 
   try {
     const sim::track t(spec);

@@ -152,6 +152,10 @@ std::variant<log_entry, log_error> parse_log_line(std::string_view line) {
       r2.ptr != stamp.data() + stamp.size() || sec < 0 || usec < 0) {
     return bad("timestamp '" + std::string(stamp) + "' is not a number");
   }
+  // The time is kept in int64 nanoseconds (until the year 2262): a larger second count would overflow.
+  if (sec > std::chrono::duration_cast<std::chrono::seconds>(std::chrono::nanoseconds::max()).count() - 1) {
+    return bad("timestamp '" + std::string(stamp) + "' is out of range");
+  }
   std::string_view rest = line.substr(close + 1);
   if (rest.empty() || rest[0] != ' ') return bad("expected a space after the timestamp");
   rest.remove_prefix(1);
