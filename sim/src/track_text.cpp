@@ -212,8 +212,10 @@ std::string to_text(const track_spec& spec) {
     if (seg.curvature_per_m == 0.0) {
       out += "straight " + g17(seg.length_m) + "\n";
     } else {
-      out += "arc " + g17(1.0 / std::abs(seg.curvature_per_m)) + " " +
-             g17(seg.curvature_per_m * seg.length_m * deg_per_rad) + "\n";
+      // A full or near-full turn (360 degrees) can come back 1 ulp over 360 from radians: clamp it,
+      // so the text parses again (found by fuzz_track_text).
+      const double angle_deg = std::clamp(seg.curvature_per_m * seg.length_m * deg_per_rad, -360.0, 360.0);
+      out += "arc " + g17(1.0 / std::abs(seg.curvature_per_m)) + " " + g17(angle_deg) + "\n";
     }
   }
   return out;
