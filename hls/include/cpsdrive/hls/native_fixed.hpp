@@ -36,11 +36,27 @@ namespace cpsdrive::hls {
 enum ap_q_mode { AP_RND, AP_RND_ZERO, AP_RND_MIN_INF, AP_RND_INF, AP_RND_CONV, AP_TRN, AP_TRN_ZERO };
 enum ap_o_mode { AP_SAT, AP_SAT_ZERO, AP_SAT_SYM, AP_WRAP, AP_WRAP_SM };
 
-template <int W, int I, ap_q_mode Q = AP_TRN, ap_o_mode O = AP_WRAP, int N = 0>
+// S = false is the unsigned ap_ufixed (the signedness comes last so that the common,
+// signed type is spelled with ap_fixed's five parameters).
+template <int W, int I, ap_q_mode Q = AP_TRN, ap_o_mode O = AP_WRAP, int N = 0, bool S = true>
 class native_fixed;
 
 template <int W, int I, ap_q_mode Q = AP_TRN, ap_o_mode O = AP_WRAP, int N = 0>
-using fixed = native_fixed<W, I, Q, O, N>;
+using fixed = native_fixed<W, I, Q, O, N, true>;
+template <int W, int I, ap_q_mode Q = AP_TRN, ap_o_mode O = AP_WRAP, int N = 0>
+using ufixed = native_fixed<W, I, Q, O, N, false>;
+// ap_fixed's spellings, so kernel code written for Xilinx's types compiles unchanged.
+template <int W, int I, ap_q_mode Q = AP_TRN, ap_o_mode O = AP_WRAP, int N = 0>
+using ap_fixed = native_fixed<W, I, Q, O, N, true>;
+template <int W, int I, ap_q_mode Q = AP_TRN, ap_o_mode O = AP_WRAP, int N = 0>
+using ap_ufixed = native_fixed<W, I, Q, O, N, false>;
+// Integers are fixed-point values with no fraction bits: ap_int<W> / ap_uint<W> have the
+// same values, result types (* + - / & | ^), shifts and conversions as ap_fixed<W, W> /
+// ap_ufixed<W, W>, which is how ap_fixed itself reads an ap_int operand.
+template <int W>
+using ap_int = native_fixed<W, W, AP_TRN, AP_WRAP, 0, true>;
+template <int W>
+using ap_uint = native_fixed<W, W, AP_TRN, AP_WRAP, 0, false>;
 
 namespace detail {
 
@@ -110,16 +126,29 @@ constexpr T wrap_to(T v, int w) {
   return static_cast<T>(shl(v, s) >> s);
 }
 
+// The low w bits of v as a w-bit number: two's complement (S) or unsigned (!S, which
+// needs w < bits_of<T>).
+template <bool S, class T>
+constexpr T wrap_w(T v, int w) {
+  if constexpr (S) {
+    return wrap_to(v, w);
+  } else {
+    typedef typename unsigned_of<T>::type U;
+    return static_cast<T>(static_cast<U>(v) & ((static_cast<U>(1) << w) - 1));
+  }
+}
+
 // Converts the exact value v * 2^-sh (sh counted in destination LSBs: sh > 0 drops sh
 // fraction bits) into a W-bit raw word, quantizing once with Q and then handling overflow
 // with O, which is the order ap_fixed applies them in (rounding can carry into overflow).
 // T is int64_t or int128_t and must be at least W bits wide.
-template <int W, ap_q_mode Q, ap_o_mode O, class T>
+template <int W, bool S, ap_q_mode Q, ap_o_mode O, class T>
 constexpr T quantize(T v, int sh) {
   typedef typename unsigned_of<T>::type U;
   constexpr int NB = bits_of<T>;
-  constexpr T maxv = static_cast<T>((static_cast<U>(1) << (W - 1)) - 1);
-  constexpr T minv = static_cast<T>(-maxv - 1);
+  static_assert(W + (S ? 0 : 1) <= NB, "quantize: word too narrow");
+  constexpr T maxv = static_cast<T>((static_cast<U>(1) << (S ? W - 1 : W)) - 1);
+  constexpr T minv = S ? static_cast<T>(-maxv - 1) : static_cast<T>(0);
   // ap_fixed's symmetric floor is min | 1: -max, except for W == 1 where it is min itself.
   constexpr T symv = static_cast<T>(minv | 1);
   T q = 0;
@@ -179,17 +208,18 @@ constexpr T quantize(T v, int sh) {
     q = k >= NB ? static_cast<T>(0) : shl(v, k);
   }
   if constexpr (O == AP_WRAP) {
-    return wrap_to(q, W);
+    return wrap_w<S>(q, W);
   } else {
     if (over) return O == AP_SAT_ZERO ? static_cast<T>(0) : maxv;
     if (under) {
+      if constexpr (!S) return static_cast<T>(0);  // every unsigned saturation floor is 0
       if constexpr (O == AP_SAT) return minv;
       if constexpr (O == AP_SAT_SYM) return symv;
       return static_cast<T>(0);
     }
     // The symmetric range excludes the most negative code, which only a negative source
     // can reach; ap_fixed maps it to -max as well.
-    if constexpr (O == AP_SAT_SYM) {
+    if constexpr (O == AP_SAT_SYM && S) {
       if (q == minv) return symv;
     }
     return q;
@@ -203,17 +233,17 @@ template <class T>
 struct is_native_fixed {
   static constexpr bool value = false;
 };
-template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>
-struct is_native_fixed<native_fixed<W, I, Q, O, N>> {
+template <int W, int I, ap_q_mode Q, ap_o_mode O, int N, bool S>
+struct is_native_fixed<native_fixed<W, I, Q, O, N, S>> {
   static constexpr bool value = true;
 };
 
 }  // namespace detail
 
-template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>
+template <int W, int I, ap_q_mode Q, ap_o_mode O, int N, bool S>
 class native_fixed {
   static_assert(W >= 1, "native_fixed: width W must be at least 1");
-  static_assert(W <= detail::kMaxWidth,
+  static_assert(W + (S ? 0 : 1) <= detail::kMaxWidth,
                 "native_fixed: width W exceeds 128 bits, the widest exact intermediate supported");
   static_assert(O != AP_WRAP_SM, "native_fixed: AP_WRAP_SM (sign-magnitude wrap) is not supported");
   static_assert(N == 0, "native_fixed: N (saturation bits for AP_WRAP) must be 0; N > 0 is not supported");
@@ -223,9 +253,12 @@ class native_fixed {
   static constexpr int iwidth = I;
   static constexpr ap_q_mode qmode = Q;
   static constexpr ap_o_mode omode = O;
+  static constexpr bool is_signed = S;
 
-  typedef typename detail::raw_of<W>::type raw_t;
-  typedef typename detail::calc_of<W>::type calc_t;
+  // An unsigned value is kept, non-negative, in a signed word one bit wider: raw() is
+  // always the value in LSBs, so the arithmetic below never needs to know the signedness.
+  typedef typename detail::raw_of<W + (S ? 0 : 1)>::type raw_t;
+  typedef typename detail::calc_of<W + (S ? 0 : 1)>::type calc_t;
 
   constexpr native_fixed() : raw_(0) {}
   constexpr native_fixed(detail::raw_tag, raw_t r) : raw_(r) {}
@@ -243,55 +276,155 @@ class native_fixed {
   constexpr native_fixed(long long v) : raw_(from_int(static_cast<int64_t>(v))) {}
   constexpr native_fixed(unsigned long v) : raw_(from_uint(static_cast<uint64_t>(v))) {}
   constexpr native_fixed(unsigned long long v) : raw_(from_uint(static_cast<uint64_t>(v))) {}
+  // ap_fixed parses a string here; a pointer must not silently become a bool (which would
+  // make `fixed<16, 6> x = "0.5";` hold 1.0). Write the value as a double instead.
+  native_fixed(const char*) = delete;
 
   // A double is exactly m * 2^e with a 53-bit m, so it is quantized once, like ap_fixed.
   native_fixed(double d) : raw_(from_double(d)) {}
   // float -> double is exact, so this is still a single rounding.
   native_fixed(float f) : raw_(from_double(static_cast<double>(f))) {}
 
-  template <int W2, int I2, ap_q_mode Q2, ap_o_mode O2, int N2>
-  constexpr native_fixed(const native_fixed<W2, I2, Q2, O2, N2>& o) : raw_(from_fixed(o)) {}
+  template <int W2, int I2, ap_q_mode Q2, ap_o_mode O2, int N2, bool S2>
+  constexpr native_fixed(const native_fixed<W2, I2, Q2, O2, N2, S2>& o) : raw_(from_fixed(o)) {}
 
-  template <int W2, int I2, ap_q_mode Q2, ap_o_mode O2, int N2>
-  constexpr native_fixed& operator=(const native_fixed<W2, I2, Q2, O2, N2>& o) {
+  template <int W2, int I2, ap_q_mode Q2, ap_o_mode O2, int N2, bool S2>
+  constexpr native_fixed& operator=(const native_fixed<W2, I2, Q2, O2, N2, S2>& o) {
     raw_ = from_fixed(o);
     return *this;
   }
 
-  // Two's-complement bits, sign-extended to the storage word.
+  // The value in LSBs: two's-complement bits sign-extended to the storage word (signed),
+  // or the non-negative W-bit number (unsigned).
   constexpr raw_t raw() const { return raw_; }
 
-  // The value whose two's-complement bits are the low W bits of r (no quantization).
+  // The value whose bits are the low W bits of r (no quantization).
   static constexpr native_fixed from_raw(int64_t r) {
     static_assert(W <= 64, "native_fixed::from_raw: raw access is limited to 64-bit words");
-    return native_fixed(detail::raw_tag{}, static_cast<raw_t>(detail::wrap_to<int64_t>(r, W)));
+    return native_fixed(detail::raw_tag{},
+                        static_cast<raw_t>(detail::wrap_w<S>(static_cast<detail::int128_t>(r), W)));
   }
 
   static constexpr native_fixed max_value() {
     return native_fixed(detail::raw_tag{}, static_cast<raw_t>(kMax));
   }
   static constexpr native_fixed min_value() {
-    return native_fixed(detail::raw_tag{}, static_cast<raw_t>(-kMax - 1));
+    return native_fixed(detail::raw_tag{}, static_cast<raw_t>(S ? -kMax - 1 : 0));
   }
-  // The weight of one LSB, 2^-(W-I). A 1-bit type has no positive code, so it gives 0.
+  // The weight of one LSB, 2^-(W-I). A signed 1-bit type has no positive code: it gives 0.
   static constexpr native_fixed lsb() {
-    return native_fixed(detail::raw_tag{}, static_cast<raw_t>(W >= 2 ? 1 : 0));
+    return native_fixed(detail::raw_tag{}, static_cast<raw_t>(W >= 2 || !S ? 1 : 0));
   }
+
+  // Bit i of the W-bit word (0 = LSB), as ap_fixed's x[i] reads it; i must be < W.
+  constexpr bool get_bit(int i) const {
+    return ((static_cast<typename detail::unsigned_of<calc_t>::type>(static_cast<calc_t>(raw_)) >> i) & 1U) != 0;
+  }
+  constexpr void set_bit(int i, bool b) {
+    typedef typename detail::unsigned_of<calc_t>::type U;
+    const U m = static_cast<U>(1) << i;
+    const U r = static_cast<U>(static_cast<calc_t>(raw_));
+    raw_ = static_cast<raw_t>(detail::wrap_w<S>(static_cast<calc_t>(b ? (r | m) : (r & ~m)), W));
+  }
+  // Bits hi..lo (hi >= lo, hi < W, at most 64 bits) as an unsigned number, like
+  // ap_fixed's x.range(hi, lo).to_uint64().
+  constexpr uint64_t get_range(int hi, int lo) const {
+    typedef typename detail::unsigned_of<calc_t>::type U;
+    const int n = hi - lo + 1;
+    const U r = static_cast<U>(static_cast<calc_t>(raw_)) >> lo;
+    return static_cast<uint64_t>(n >= 64 ? r : (r & ((static_cast<U>(1) << n) - 1)));
+  }
+  // Replaces bits hi..lo with the low (hi - lo + 1) bits of v: x.range(hi, lo) = v.
+  constexpr void set_range(int hi, int lo, uint64_t v) {
+    typedef typename detail::unsigned_of<calc_t>::type U;
+    const int n = hi - lo + 1;
+    const U m = (n >= detail::bits_of<U> ? ~static_cast<U>(0) : ((static_cast<U>(1) << n) - 1)) << lo;
+    const U r = static_cast<U>(static_cast<calc_t>(raw_));
+    raw_ = static_cast<raw_t>(
+        detail::wrap_w<S>(static_cast<calc_t>((r & ~m) | ((static_cast<U>(v) << lo) & m)), W));
+  }
+
+  // Proxies so that x[i], x[i] = b, x.range(hi, lo) and x.range(hi, lo) = v read as in
+  // ap_fixed (a read proxy converts to bool / the unsigned field).
+  class bit_ref {
+   public:
+    constexpr bit_ref(native_fixed* p, int i) : p_(p), i_(i) {}
+    constexpr operator bool() const { return p_->get_bit(i_); }
+    constexpr bool to_bool() const { return p_->get_bit(i_); }
+    constexpr bit_ref& operator=(bool b) {
+      p_->set_bit(i_, b);
+      return *this;
+    }
+    constexpr bit_ref& operator=(const bit_ref& o) { return *this = static_cast<bool>(o); }
+
+   private:
+    native_fixed* p_;
+    int i_;
+  };
+  class range_ref {
+   public:
+    constexpr range_ref(native_fixed* p, int hi, int lo) : p_(p), hi_(hi), lo_(lo) {}
+    constexpr uint64_t to_uint64() const { return p_->get_range(hi_, lo_); }
+    constexpr int64_t to_int64() const { return static_cast<int64_t>(to_uint64()); }
+    constexpr unsigned to_uint() const { return static_cast<unsigned>(to_uint64()); }
+    constexpr int to_int() const { return static_cast<int>(to_uint()); }
+    constexpr int length() const { return hi_ - lo_ + 1; }
+    constexpr range_ref& operator=(uint64_t v) {
+      p_->set_range(hi_, lo_, v);
+      return *this;
+    }
+    constexpr range_ref& operator=(const range_ref& o) { return *this = o.to_uint64(); }
+
+   private:
+    native_fixed* p_;
+    int hi_;
+    int lo_;
+  };
+  constexpr bit_ref operator[](int i) { return bit_ref(this, i); }
+  constexpr bool operator[](int i) const { return get_bit(i); }
+  constexpr range_ref range(int hi, int lo) { return range_ref(this, hi, lo); }
+  constexpr range_ref range() { return range_ref(this, W - 1, 0); }
+  constexpr uint64_t range(int hi, int lo) const { return get_range(hi, lo); }
+  constexpr uint64_t range() const { return get_range(W - 1, 0); }
+  static constexpr int length() { return W; }
 
   double to_double() const { return ldexp(static_cast<double>(raw_), -kFrac); }
   float to_float() const { return ldexpf(static_cast<float>(raw_), -kFrac); }
   // Truncation toward zero, keeping the low 32 / 64 bits (what ap_fixed's to_int does).
   constexpr int to_int() const { return static_cast<int>(static_cast<uint32_t>(trunc_low64())); }
   constexpr int64_t to_int64() const { return static_cast<int64_t>(trunc_low64()); }
+  constexpr unsigned to_uint() const { return static_cast<unsigned>(trunc_low64()); }
+  constexpr uint64_t to_uint64() const { return trunc_low64(); }
+  constexpr long to_long() const { return static_cast<long>(to_int64()); }
+  constexpr unsigned long to_ulong() const { return static_cast<unsigned long>(trunc_low64()); }
+  constexpr bool is_neg() const { return raw_ < 0; }
+  // True for a signed type's most negative code (-2^(W-1) LSBs).
+  constexpr bool is_min_code() const { return S && static_cast<calc_t>(raw_) == -kMax - 1; }
+  // ap_fixed's decimal to_string(10), e.g. "-1.25": exact, all fraction digits. Needs
+  // cpsdrive/hls/native_fixed_io.hpp (which brings <string>; the kernel never includes it).
+  template <class D = void>
+  auto to_string(int radix = 10) const {
+    return native_fixed_to_string(*this, radix, static_cast<D*>(nullptr));
+  }
 
   explicit operator double() const { return to_double(); }
   explicit operator float() const { return to_float(); }
   explicit constexpr operator int() const { return to_int(); }
+  explicit constexpr operator unsigned() const { return to_uint(); }
+  explicit constexpr operator unsigned long() const { return to_ulong(); }
+  explicit constexpr operator unsigned long long() const { return to_uint64(); }
   explicit constexpr operator long() const { return static_cast<long>(to_int64()); }
   explicit constexpr operator long long() const { return static_cast<long long>(to_int64()); }
   explicit constexpr operator bool() const { return raw_ != 0; }
 
   constexpr native_fixed operator+() const { return *this; }
+  constexpr bool operator!() const { return raw_ == 0; }
+  // The complemented bits, in this width with the default modes (ap_fixed's operator~).
+  constexpr native_fixed<W, I, AP_TRN, AP_WRAP, 0, S> operator~() const {
+    return native_fixed<W, I, AP_TRN, AP_WRAP, 0, S>(
+        detail::raw_tag{},
+        static_cast<raw_t>(detail::wrap_w<S>(static_cast<calc_t>(~static_cast<calc_t>(raw_)), W)));
+  }
 
   // Raw-bit shifts that keep the type, as ap_fixed's operator<< / operator>>: bits
   // shifted past the word are lost and nothing is quantized or saturated.
@@ -318,13 +451,13 @@ class native_fixed {
   constexpr native_fixed operator>>(unsigned long long sh) const {
     return *this >> static_cast<unsigned int>(sh);
   }
-  template <class S>
-  constexpr native_fixed& operator<<=(S sh) {
+  template <class Sh>
+  constexpr native_fixed& operator<<=(Sh sh) {
     *this = *this << sh;
     return *this;
   }
-  template <class S>
-  constexpr native_fixed& operator>>=(S sh) {
+  template <class Sh>
+  constexpr native_fixed& operator>>=(Sh sh) {
     *this = *this >> sh;
     return *this;
   }
@@ -355,6 +488,26 @@ class native_fixed {
     *this = *this * r;
     return *this;
   }
+  template <class R>
+  constexpr native_fixed& operator/=(const R& r) {
+    *this = *this / r;
+    return *this;
+  }
+  template <class R>
+  constexpr native_fixed& operator&=(const R& r) {
+    *this = *this & r;
+    return *this;
+  }
+  template <class R>
+  constexpr native_fixed& operator|=(const R& r) {
+    *this = *this | r;
+    return *this;
+  }
+  template <class R>
+  constexpr native_fixed& operator^=(const R& r) {
+    *this = *this ^ r;
+    return *this;
+  }
 
   constexpr native_fixed& operator++() { return *this += 1; }
   constexpr native_fixed& operator--() { return *this -= 1; }
@@ -378,7 +531,7 @@ class native_fixed {
   template <class R>
   static constexpr bool wraps_in_word() {
     if constexpr (detail::is_native_fixed<R>::value) {
-      return O == AP_WRAP && W == detail::bits_of<raw_t> && W <= 64 && R::width <= W &&
+      return S && O == AP_WRAP && W == detail::bits_of<raw_t> && W <= 64 && R::width <= W &&
              (R::width - R::iwidth) <= kFrac && kFrac - (R::width - R::iwidth) < W;
     } else {
       return false;  // a C integer operand takes the general path
@@ -388,12 +541,12 @@ class native_fixed {
       static_cast<calc_t>((static_cast<typename detail::unsigned_of<calc_t>::type>(1) << (W - 1)) - 1);
 
   static constexpr raw_t from_int(int64_t v) {
-    return static_cast<raw_t>(detail::quantize<W, Q, O, calc_t>(static_cast<calc_t>(v), -kFrac));
+    return static_cast<raw_t>(detail::quantize<W, S, Q, O, calc_t>(static_cast<calc_t>(v), -kFrac));
   }
   static constexpr raw_t from_uint(uint64_t v) {
     if (v <= static_cast<uint64_t>(INT64_MAX)) return from_int(static_cast<int64_t>(v));
     return static_cast<raw_t>(
-        detail::quantize<W, Q, O, detail::int128_t>(static_cast<detail::int128_t>(v), -kFrac));
+        detail::quantize<W, S, Q, O, detail::int128_t>(static_cast<detail::int128_t>(v), -kFrac));
   }
 
   static raw_t from_double(double d) {
@@ -410,20 +563,20 @@ class native_fixed {
       m = static_cast<calc_t>(static_cast<int64_t>(ldexp(f, 53)));
       sh = 53 - e - kFrac;
     }
-    return static_cast<raw_t>(detail::quantize<W, Q, O, calc_t>(m, sh));
+    return static_cast<raw_t>(detail::quantize<W, S, Q, O, calc_t>(m, sh));
   }
 
-  template <int W2, int I2, ap_q_mode Q2, ap_o_mode O2, int N2>
-  static constexpr raw_t from_fixed(const native_fixed<W2, I2, Q2, O2, N2>& o) {
-    typedef typename detail::calc_of<detail::imax(W, W2)>::type C;
-    return static_cast<raw_t>(detail::quantize<W, Q, O, C>(static_cast<C>(o.raw()), (W2 - I2) - kFrac));
+  template <int W2, int I2, ap_q_mode Q2, ap_o_mode O2, int N2, bool S2>
+  static constexpr raw_t from_fixed(const native_fixed<W2, I2, Q2, O2, N2, S2>& o) {
+    typedef typename detail::calc_of<detail::imax(W + !S, W2 + !S2)>::type C;
+    return static_cast<raw_t>(detail::quantize<W, S, Q, O, C>(static_cast<C>(o.raw()), (W2 - I2) - kFrac));
   }
 
   constexpr native_fixed shift_left(unsigned int sh) const {
     if (sh >= static_cast<unsigned int>(W)) return native_fixed();
     return native_fixed(
         detail::raw_tag{},
-        static_cast<raw_t>(detail::wrap_to(detail::shl(static_cast<calc_t>(raw_), static_cast<int>(sh)), W)));
+        static_cast<raw_t>(detail::wrap_w<S>(detail::shl(static_cast<calc_t>(raw_), static_cast<int>(sh)), W)));
   }
   constexpr native_fixed shift_right(unsigned int sh) const {
     if (sh >= static_cast<unsigned int>(W))
@@ -451,10 +604,11 @@ class native_fixed {
 };
 
 // Raw access used by kernel code; fixed.hpp defines the same pair for the real ap_fixed.
-template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>
-constexpr int64_t to_raw_bits(const native_fixed<W, I, Q, O, N>& x) {
+template <int W, int I, ap_q_mode Q, ap_o_mode O, int N, bool S>
+constexpr int64_t to_raw_bits(const native_fixed<W, I, Q, O, N, S>& x) {
   static_assert(W <= 64, "to_raw_bits: raw access is limited to 64-bit words");
-  return static_cast<int64_t>(x.raw());
+  // The low W bits sign-extended, as fixed.hpp's ap_fixed version reads them.
+  return detail::wrap_to<int64_t>(static_cast<int64_t>(x.raw()), W);
 }
 
 template <class T>
@@ -463,86 +617,140 @@ constexpr T from_raw_bits(int64_t raw) {
 }
 
 // ---------------------------------------------------------------------------------------
-// Arithmetic. Result types are ap_fixed's (ap_fixed_base::RType, signed operands):
-//   a * b : <W1 + W2, I1 + I2>
-//   a + b, a - b : <max(I1, I2) + 1 + max(F1, F2), max(I1, I2) + 1>, F = W - I
-//   -a : <W + 1, I + 1>
-// with the default AP_TRN / AP_WRAP modes; every result is exact.
+// Arithmetic. Result types are ap_fixed's (ap_fixed_base::RType). With Ie = I + 1 for an
+// unsigned operand mixed with a signed one (else Ie = I), F = W - I, S = S1 || S2:
+//   a * b        : <W1 + W2, I1 + I2, S>
+//   a + b        : <max(Ie1, Ie2) + 1 + max(F1, F2), max(Ie1, Ie2) + 1, S>
+//   a - b        : the same width, always signed
+//   a / b        : <S2 + W1 + max(F2, 0), S2 + I1 + F2, S>, the quotient truncated toward 0
+//   a & | ^ b    : <max(Ie1, Ie2) + max(F1, F2), max(Ie1, Ie2), S>, on the aligned bits
+//   -a           : <W + 1, I + 1>, signed;  ~a : <W, I, S>
+// with the default AP_TRN / AP_WRAP modes; every result except the quotient is exact.
 
-template <int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, ap_q_mode Q2, ap_o_mode O2,
-          int N2>
-constexpr native_fixed<W1 + W2, I1 + I2> operator*(const native_fixed<W1, I1, Q1, O1, N1>& a,
-                                                   const native_fixed<W2, I2, Q2, O2, N2>& b) {
-  static_assert(W1 + W2 <= detail::kMaxWidth, "native_fixed: product wider than 128 bits");
-  typedef native_fixed<W1 + W2, I1 + I2> R;
-  // A product of at most 32 bits is formed in 32-bit arithmetic (|a b| < 2^30 cannot
-  // overflow), so 16 x 16-bit dot products become packed multiply-adds.
-  typedef typename detail::select<(W1 + W2 <= 32), int32_t, typename R::calc_t>::type C;
-  // |a * b| < 2^(W1 + W2 - 2): the signed product never overflows C.
+namespace detail {
+
+template <int W1, int I1, bool S1, int W2, int I2, bool S2>
+struct rtype {
+  static constexpr bool mixed = S1 != S2;
+  static constexpr int ie1 = I1 + ((mixed && !S1) ? 1 : 0);
+  static constexpr int ie2 = I2 + ((mixed && !S2) ? 1 : 0);
+  static constexpr int f1 = W1 - I1;
+  static constexpr int f2 = W2 - I2;
+  static constexpr int frac = imax(f1, f2);
+  static constexpr int iw = imax(ie1, ie2);
+  static constexpr bool s = S1 || S2;
+  typedef native_fixed<W1 + W2, I1 + I2, AP_TRN, AP_WRAP, 0, s> mult;
+  typedef native_fixed<iw + 1 + frac, iw + 1, AP_TRN, AP_WRAP, 0, s> plus;
+  typedef native_fixed<iw + 1 + frac, iw + 1, AP_TRN, AP_WRAP, 0, true> minus;
+  typedef native_fixed<(S2 ? 1 : 0) + W1 + imax(f2, 0), (S2 ? 1 : 0) + I1 + f2, AP_TRN, AP_WRAP, 0, s> div;
+  typedef native_fixed<iw + frac, iw, AP_TRN, AP_WRAP, 0, s> logic;
+};
+
+template <class R>
+inline constexpr int word_bits = R::width + (R::is_signed ? 0 : 1);
+
+// The two raw words on a common binary point, in a word of at least Bits bits.
+template <int Bits, class A, class B>
+struct aligned {
+  static_assert(Bits <= kMaxWidth, "native_fixed: aligning these operands needs more than 128 bits");
+  typedef typename calc_of<Bits>::type C;
+  static constexpr int frac = imax(A::width - A::iwidth, B::width - B::iwidth);
+  C a;
+  C b;
+  constexpr aligned(const A& x, const B& y)
+      : a(shl(static_cast<C>(x.raw()), frac - (A::width - A::iwidth))),
+        b(shl(static_cast<C>(y.raw()), frac - (B::width - B::iwidth))) {}
+};
+
+template <class R, class C>
+constexpr R make_wrapped(C v) {
+  return R(raw_tag{}, static_cast<typename R::raw_t>(wrap_w<R::is_signed>(static_cast<typename R::calc_t>(v),
+                                                                           R::width)));
+}
+
+}  // namespace detail
+
+#define CPSDRIVE_NF_T1 int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, bool S1
+#define CPSDRIVE_NF_T2 int W2, int I2, ap_q_mode Q2, ap_o_mode O2, int N2, bool S2
+#define CPSDRIVE_NF_A native_fixed<W1, I1, Q1, O1, N1, S1>
+#define CPSDRIVE_NF_B native_fixed<W2, I2, Q2, O2, N2, S2>
+#define CPSDRIVE_NF_RT detail::rtype<W1, I1, S1, W2, I2, S2>
+
+template <CPSDRIVE_NF_T1, CPSDRIVE_NF_T2>
+constexpr typename CPSDRIVE_NF_RT::mult operator*(const CPSDRIVE_NF_A& a, const CPSDRIVE_NF_B& b) {
+  typedef typename CPSDRIVE_NF_RT::mult R;
+  static_assert(detail::word_bits<R> <= detail::kMaxWidth, "native_fixed: product wider than 128 bits");
+  // A product of at most 32 bits is formed in 32-bit arithmetic (it cannot overflow), so
+  // 16 x 16-bit dot products become packed multiply-adds.
+  typedef typename detail::select<(detail::word_bits<R> <= 32), int32_t, typename R::calc_t>::type C;
+  // The exact product fits R's W bits (signed or unsigned), so it never overflows C.
   return R(detail::raw_tag{},
            static_cast<typename R::raw_t>(static_cast<C>(a.raw()) * static_cast<C>(b.raw())));
 }
 
-namespace detail {
-
-template <int W1, int I1, int W2, int I2>
-struct sum_type {
-  static constexpr int frac = imax(W1 - I1, W2 - I2);
-  static constexpr int iw = imax(I1, I2) + 1;
-  static constexpr int w = iw + frac;
-  typedef native_fixed<w, iw> type;
-};
-
-// The two raw words on a common binary point, in a word wide enough for both.
-template <int Bits, int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, ap_q_mode Q2,
-          ap_o_mode O2, int N2>
-struct aligned {
-  static_assert(Bits <= kMaxWidth, "native_fixed: aligning these operands needs more than 128 bits");
-  typedef typename calc_of<Bits>::type C;
-  static constexpr int frac = imax(W1 - I1, W2 - I2);
-  C a;
-  C b;
-  constexpr aligned(const native_fixed<W1, I1, Q1, O1, N1>& x, const native_fixed<W2, I2, Q2, O2, N2>& y)
-      : a(shl(static_cast<C>(x.raw()), frac - (W1 - I1))),
-        b(shl(static_cast<C>(y.raw()), frac - (W2 - I2))) {}
-};
-
-}  // namespace detail
-
-template <int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, ap_q_mode Q2, ap_o_mode O2,
-          int N2>
-constexpr typename detail::sum_type<W1, I1, W2, I2>::type operator+(
-    const native_fixed<W1, I1, Q1, O1, N1>& a, const native_fixed<W2, I2, Q2, O2, N2>& b) {
-  typedef typename detail::sum_type<W1, I1, W2, I2>::type R;
-  const detail::aligned<R::width, W1, I1, Q1, O1, N1, W2, I2, Q2, O2, N2> t(a, b);
+template <CPSDRIVE_NF_T1, CPSDRIVE_NF_T2>
+constexpr typename CPSDRIVE_NF_RT::plus operator+(const CPSDRIVE_NF_A& a, const CPSDRIVE_NF_B& b) {
+  typedef typename CPSDRIVE_NF_RT::plus R;
+  const detail::aligned<detail::word_bits<R>, CPSDRIVE_NF_A, CPSDRIVE_NF_B> t(a, b);
   return R(detail::raw_tag{}, static_cast<typename R::raw_t>(t.a + t.b));
 }
 
-template <int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, ap_q_mode Q2, ap_o_mode O2,
-          int N2>
-constexpr typename detail::sum_type<W1, I1, W2, I2>::type operator-(
-    const native_fixed<W1, I1, Q1, O1, N1>& a, const native_fixed<W2, I2, Q2, O2, N2>& b) {
-  typedef typename detail::sum_type<W1, I1, W2, I2>::type R;
-  const detail::aligned<R::width, W1, I1, Q1, O1, N1, W2, I2, Q2, O2, N2> t(a, b);
+template <CPSDRIVE_NF_T1, CPSDRIVE_NF_T2>
+constexpr typename CPSDRIVE_NF_RT::minus operator-(const CPSDRIVE_NF_A& a, const CPSDRIVE_NF_B& b) {
+  typedef typename CPSDRIVE_NF_RT::minus R;
+  const detail::aligned<detail::word_bits<R>, CPSDRIVE_NF_A, CPSDRIVE_NF_B> t(a, b);
   return R(detail::raw_tag{}, static_cast<typename R::raw_t>(t.a - t.b));
 }
 
-template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>
-constexpr native_fixed<W + 1, I + 1> operator-(const native_fixed<W, I, Q, O, N>& a) {
+// ap_fixed shifts the dividend's raw word left by max(F2, 0) and divides the raw words as
+// integers, truncating toward zero. Division by zero is undefined in ap_fixed; here it
+// gives 0.
+template <CPSDRIVE_NF_T1, CPSDRIVE_NF_T2>
+constexpr typename CPSDRIVE_NF_RT::div operator/(const CPSDRIVE_NF_A& a, const CPSDRIVE_NF_B& b) {
+  typedef typename CPSDRIVE_NF_RT::div R;
+  constexpr int f2p = detail::imax(W2 - I2, 0);
+  constexpr int bits = detail::imax(W1 + f2p + 1, W2 + 1) + 1;
+  static_assert(bits <= detail::kMaxWidth, "native_fixed: dividend wider than 128 bits");
+  typedef typename detail::calc_of<bits>::type C;
+  const C d = static_cast<C>(b.raw());
+  if (d == 0) return R(detail::raw_tag{}, static_cast<typename R::raw_t>(0));
+  const C n = detail::shl(static_cast<C>(a.raw()), f2p);
+  return detail::make_wrapped<R>(static_cast<C>(n / d));
+}
+
+#define CPSDRIVE_NATIVE_FIXED_LOGIC(OP)                                                              \
+  template <CPSDRIVE_NF_T1, CPSDRIVE_NF_T2>                                                          \
+  constexpr typename CPSDRIVE_NF_RT::logic operator OP(const CPSDRIVE_NF_A& a, const CPSDRIVE_NF_B& b) { \
+    typedef typename CPSDRIVE_NF_RT::logic R;                                                        \
+    const detail::aligned<detail::word_bits<R>, CPSDRIVE_NF_A, CPSDRIVE_NF_B> t(a, b);               \
+    return detail::make_wrapped<R>(t.a OP t.b);                                                      \
+  }
+CPSDRIVE_NATIVE_FIXED_LOGIC(&)
+CPSDRIVE_NATIVE_FIXED_LOGIC(|)
+CPSDRIVE_NATIVE_FIXED_LOGIC(^)
+#undef CPSDRIVE_NATIVE_FIXED_LOGIC
+
+template <int W, int I, ap_q_mode Q, ap_o_mode O, int N, bool S>
+constexpr native_fixed<W + 1, I + 1> operator-(const native_fixed<W, I, Q, O, N, S>& a) {
   typedef native_fixed<W + 1, I + 1> R;
   return R(detail::raw_tag{}, static_cast<typename R::raw_t>(-static_cast<typename R::calc_t>(a.raw())));
 }
 
-// Exact comparisons between any two widths and binary points.
-#define CPSDRIVE_NATIVE_FIXED_CMP(OP)                                                                        \
-  template <int W1, int I1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, ap_q_mode Q2, ap_o_mode O2,  \
-            int N2>                                                                                          \
-  constexpr bool operator OP(const native_fixed<W1, I1, Q1, O1, N1>& a,                                      \
-                             const native_fixed<W2, I2, Q2, O2, N2>& b) {                                    \
-    const detail::aligned<detail::imax(I1, I2) + detail::imax(W1 - I1, W2 - I2), W1, I1, Q1, O1, N1, W2, I2, \
-                          Q2, O2, N2>                                                                        \
-        t(a, b);                                                                                             \
-    return t.a OP t.b;                                                                                       \
+// ap_fixed compares a OP b by widening b to a's fraction bits when a has more of them, and
+// that conversion keeps b's modes: under AP_SAT_SYM, b's most negative code (reachable
+// only by raw access or a raw shift) then reads as -max, one LSB of the wider type above.
+// Exact comparisons between any two widths and binary points (with ap_fixed's twist for
+// an AP_SAT_SYM right operand, above).
+#define CPSDRIVE_NATIVE_FIXED_CMP(OP)                                                               \
+  template <CPSDRIVE_NF_T1, CPSDRIVE_NF_T2>                                                         \
+  constexpr bool operator OP(const CPSDRIVE_NF_A& a, const CPSDRIVE_NF_B& b) {                      \
+    detail::aligned<detail::imax(I1 + !S1, I2 + !S2) + detail::imax(W1 - I1, W2 - I2), CPSDRIVE_NF_A, \
+                    CPSDRIVE_NF_B>                                                                  \
+        t(a, b);                                                                                    \
+    if constexpr (O2 == AP_SAT_SYM && S2 && (W1 - I1) > (W2 - I2)) {                                \
+      if (b.is_min_code()) t.b = static_cast<decltype(t.b)>(t.b + 1);                              \
+    }                                                                                               \
+    return t.a OP t.b;                                                                              \
   }
 CPSDRIVE_NATIVE_FIXED_CMP(==)
 CPSDRIVE_NATIVE_FIXED_CMP(!=)
@@ -552,64 +760,63 @@ CPSDRIVE_NATIVE_FIXED_CMP(>)
 CPSDRIVE_NATIVE_FIXED_CMP(>=)
 #undef CPSDRIVE_NATIVE_FIXED_CMP
 
-// Mixed with signed C integers: ap_fixed reads an int as ap_fixed<32, 32> and a (long)
-// long as ap_fixed<64, 64>, so results and comparisons stay exact. (Unsigned operands
-// would need an ap_ufixed, which is not modelled; convert them explicitly.) Mixed with double only the
-// comparisons exist, and (as in ap_fixed) they compare to_double().
-#define CPSDRIVE_NATIVE_FIXED_INT_OPS(CTYPE, BITS)                          \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
-  constexpr auto operator*(const native_fixed<W, I, Q, O, N>& a, CTYPE b) { \
-    return a * native_fixed<BITS, BITS>(b);                                 \
-  }                                                                         \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
-  constexpr auto operator*(CTYPE a, const native_fixed<W, I, Q, O, N>& b) { \
-    return native_fixed<BITS, BITS>(a) * b;                                 \
-  }                                                                         \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
-  constexpr auto operator+(const native_fixed<W, I, Q, O, N>& a, CTYPE b) { \
-    return a + native_fixed<BITS, BITS>(b);                                 \
-  }                                                                         \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
-  constexpr auto operator+(CTYPE a, const native_fixed<W, I, Q, O, N>& b) { \
-    return native_fixed<BITS, BITS>(a) + b;                                 \
-  }                                                                         \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
-  constexpr auto operator-(const native_fixed<W, I, Q, O, N>& a, CTYPE b) { \
-    return a - native_fixed<BITS, BITS>(b);                                 \
-  }                                                                         \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
-  constexpr auto operator-(CTYPE a, const native_fixed<W, I, Q, O, N>& b) { \
-    return native_fixed<BITS, BITS>(a) - b;                                 \
-  }                                                                         \
-  CPSDRIVE_NATIVE_FIXED_INT_CMP(==, CTYPE, BITS)                            \
-  CPSDRIVE_NATIVE_FIXED_INT_CMP(!=, CTYPE, BITS)                            \
-  CPSDRIVE_NATIVE_FIXED_INT_CMP(<, CTYPE, BITS)                             \
-  CPSDRIVE_NATIVE_FIXED_INT_CMP(<=, CTYPE, BITS)                            \
-  CPSDRIVE_NATIVE_FIXED_INT_CMP(>, CTYPE, BITS)                             \
-  CPSDRIVE_NATIVE_FIXED_INT_CMP(>=, CTYPE, BITS)
-#define CPSDRIVE_NATIVE_FIXED_INT_CMP(OP, CTYPE, BITS)                        \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                    \
-  constexpr bool operator OP(const native_fixed<W, I, Q, O, N>& a, CTYPE b) { \
-    return a OP native_fixed<BITS, BITS>(b);                                  \
-  }                                                                           \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                    \
-  constexpr bool operator OP(CTYPE a, const native_fixed<W, I, Q, O, N>& b) { \
-    return native_fixed<BITS, BITS>(a) OP b;                                  \
-  }
-CPSDRIVE_NATIVE_FIXED_INT_OPS(int, 32)
-CPSDRIVE_NATIVE_FIXED_INT_OPS(long, 64)
-CPSDRIVE_NATIVE_FIXED_INT_OPS(long long, 64)
-#undef CPSDRIVE_NATIVE_FIXED_INT_OPS
-#undef CPSDRIVE_NATIVE_FIXED_INT_CMP
+#undef CPSDRIVE_NF_T1
+#undef CPSDRIVE_NF_T2
+#undef CPSDRIVE_NF_A
+#undef CPSDRIVE_NF_B
+#undef CPSDRIVE_NF_RT
 
-#define CPSDRIVE_NATIVE_FIXED_DOUBLE_CMP(OP)                                \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
-  inline bool operator OP(const native_fixed<W, I, Q, O, N>& a, double b) { \
-    return a.to_double() OP b;                                              \
-  }                                                                         \
-  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>                  \
-  inline bool operator OP(double a, const native_fixed<W, I, Q, O, N>& b) { \
-    return a OP b.to_double();                                              \
+// Mixed with C integers: ap_fixed reads each as ap_fixed<BITS, BITS, SIGNED> of its own
+// width: bool <1, 1, unsigned>, char <8, 8, signed as plain char is>, (un)signed char
+// <8, 8>, (unsigned) short <16, 16>, (unsigned) int <32, 32>, (unsigned) long and long
+// long <64, 64>. Mixed with double only the comparisons exist, and (as in ap_fixed) they
+// compare to_double().
+#define CPSDRIVE_NATIVE_FIXED_INT_BIN(OP, CTYPE, BITS, SG)                                     \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N, bool S>                             \
+  constexpr auto operator OP(const native_fixed<W, I, Q, O, N, S>& a, CTYPE b) {               \
+    return a OP native_fixed<BITS, BITS, AP_TRN, AP_WRAP, 0, SG>(b);                           \
+  }                                                                                            \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N, bool S>                             \
+  constexpr auto operator OP(CTYPE a, const native_fixed<W, I, Q, O, N, S>& b) {               \
+    return native_fixed<BITS, BITS, AP_TRN, AP_WRAP, 0, SG>(a) OP b;                           \
+  }
+#define CPSDRIVE_NATIVE_FIXED_INT_OPS(CTYPE, BITS, SG) \
+  CPSDRIVE_NATIVE_FIXED_INT_BIN(*, CTYPE, BITS, SG)    \
+  CPSDRIVE_NATIVE_FIXED_INT_BIN(+, CTYPE, BITS, SG)    \
+  CPSDRIVE_NATIVE_FIXED_INT_BIN(-, CTYPE, BITS, SG)    \
+  CPSDRIVE_NATIVE_FIXED_INT_BIN(/, CTYPE, BITS, SG)    \
+  CPSDRIVE_NATIVE_FIXED_INT_BIN(&, CTYPE, BITS, SG)    \
+  CPSDRIVE_NATIVE_FIXED_INT_BIN(|, CTYPE, BITS, SG)    \
+  CPSDRIVE_NATIVE_FIXED_INT_BIN(^, CTYPE, BITS, SG)    \
+  CPSDRIVE_NATIVE_FIXED_INT_BIN(==, CTYPE, BITS, SG)   \
+  CPSDRIVE_NATIVE_FIXED_INT_BIN(!=, CTYPE, BITS, SG)   \
+  CPSDRIVE_NATIVE_FIXED_INT_BIN(<, CTYPE, BITS, SG)    \
+  CPSDRIVE_NATIVE_FIXED_INT_BIN(<=, CTYPE, BITS, SG)   \
+  CPSDRIVE_NATIVE_FIXED_INT_BIN(>, CTYPE, BITS, SG)    \
+  CPSDRIVE_NATIVE_FIXED_INT_BIN(>=, CTYPE, BITS, SG)
+CPSDRIVE_NATIVE_FIXED_INT_OPS(bool, 1, false)
+CPSDRIVE_NATIVE_FIXED_INT_OPS(char, 8, (static_cast<char>(-1) < 0))
+CPSDRIVE_NATIVE_FIXED_INT_OPS(signed char, 8, true)
+CPSDRIVE_NATIVE_FIXED_INT_OPS(unsigned char, 8, false)
+CPSDRIVE_NATIVE_FIXED_INT_OPS(short, 16, true)
+CPSDRIVE_NATIVE_FIXED_INT_OPS(unsigned short, 16, false)
+CPSDRIVE_NATIVE_FIXED_INT_OPS(int, 32, true)
+CPSDRIVE_NATIVE_FIXED_INT_OPS(unsigned int, 32, false)
+CPSDRIVE_NATIVE_FIXED_INT_OPS(long, 64, true)
+CPSDRIVE_NATIVE_FIXED_INT_OPS(unsigned long, 64, false)
+CPSDRIVE_NATIVE_FIXED_INT_OPS(long long, 64, true)
+CPSDRIVE_NATIVE_FIXED_INT_OPS(unsigned long long, 64, false)
+#undef CPSDRIVE_NATIVE_FIXED_INT_OPS
+#undef CPSDRIVE_NATIVE_FIXED_INT_BIN
+
+#define CPSDRIVE_NATIVE_FIXED_DOUBLE_CMP(OP)                                         \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N, bool S>                   \
+  inline bool operator OP(const native_fixed<W, I, Q, O, N, S>& a, double b) {       \
+    return a.to_double() OP b;                                                       \
+  }                                                                                  \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N, bool S>                   \
+  inline bool operator OP(double a, const native_fixed<W, I, Q, O, N, S>& b) {       \
+    return a OP b.to_double();                                                       \
   }
 CPSDRIVE_NATIVE_FIXED_DOUBLE_CMP(==)
 CPSDRIVE_NATIVE_FIXED_DOUBLE_CMP(!=)
