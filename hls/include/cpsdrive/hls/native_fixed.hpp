@@ -369,6 +369,7 @@ class native_fixed {
     constexpr unsigned to_uint() const { return static_cast<unsigned>(to_uint64()); }
     constexpr int to_int() const { return static_cast<int>(to_uint()); }
     constexpr int length() const { return hi_ - lo_ + 1; }
+    constexpr operator uint64_t() const { return to_uint64(); }
     constexpr range_ref& operator=(uint64_t v) {
       p_->set_range(hi_, lo_, v);
       return *this;
@@ -715,7 +716,10 @@ constexpr typename CPSDRIVE_NF_RT::div operator/(const CPSDRIVE_NF_A& a, const C
   const C d = static_cast<C>(b.raw());
   if (d == 0) return R(detail::raw_tag{}, static_cast<typename R::raw_t>(0));
   const C n = detail::shl(static_cast<C>(a.raw()), f2p);
-  return detail::make_wrapped<R>(static_cast<C>(n / d));
+  // ap_fixed divides in a word of max(W1 + max(F2, 0) + (S2 && !S1), W2 + (S1 && !S2)) bits,
+  // so the one quotient that needs a bit more (most negative / -1 LSB) wraps there.
+  constexpr int qbits = detail::imax(W1 + f2p + ((S2 && !S1) ? 1 : 0), W2 + ((S1 && !S2) ? 1 : 0));
+  return detail::make_wrapped<R>(detail::wrap_w<S1 || S2>(static_cast<C>(n / d), qbits));
 }
 
 #define CPSDRIVE_NATIVE_FIXED_LOGIC(OP)                                                              \
@@ -736,28 +740,72 @@ constexpr native_fixed<W + 1, I + 1> operator-(const native_fixed<W, I, Q, O, N,
   return R(detail::raw_tag{}, static_cast<typename R::raw_t>(-static_cast<typename R::calc_t>(a.raw())));
 }
 
-// ap_fixed compares a OP b by widening b to a's fraction bits when a has more of them, and
-// that conversion keeps b's modes: under AP_SAT_SYM, b's most negative code (reachable
-// only by raw access or a raw shift) then reads as -max, one LSB of the wider type above.
-// Exact comparisons between any two widths and binary points (with ap_fixed's twist for
-// an AP_SAT_SYM right operand, above).
-#define CPSDRIVE_NATIVE_FIXED_CMP(OP)                                                               \
-  template <CPSDRIVE_NF_T1, CPSDRIVE_NF_T2>                                                         \
-  constexpr bool operator OP(const CPSDRIVE_NF_A& a, const CPSDRIVE_NF_B& b) {                      \
-    detail::aligned<detail::imax(I1 + !S1, I2 + !S2) + detail::imax(W1 - I1, W2 - I2), CPSDRIVE_NF_A, \
-                    CPSDRIVE_NF_B>                                                                  \
-        t(a, b);                                                                                    \
-    if constexpr (O2 == AP_SAT_SYM && S2 && (W1 - I1) > (W2 - I2)) {                                \
-      if (b.is_min_code()) t.b = static_cast<decltype(t.b)>(t.b + 1);                              \
-    }                                                                                               \
-    return t.a OP t.b;                                                                              \
+namespace detail {
+
+// ap_fixed compares a OP b by converting the operand with fewer fraction bits to the
+// other's (b keeping its own width and I, a gaining one integer bit), then compares the
+// two words with ap_private's rules, which for mixed signedness follow C's: unless both
+// words are narrower than 32 bits, an ordering (< <= > >=) is unsigned when the unsigned
+// word is at least as wide as the signed one (a negative value then compares above every
+// unsigned one), and == compares both words zero-/sign-extended to max(wa, wb, 32) bits.
+// And the conversion of b keeps b's modes: under AP_SAT_SYM, b's most negative code
+// (reachable only by raw access or a raw shift) reads as -max, one LSB of the wider type
+// above it. Returns -1 / 0 / +1 for a < b, a == b, a > b after those rules (cmp_eq
+// separately, since == is not the negation of < and > there).
+template <class A, class B>
+struct cmp_rules {
+  static constexpr int f1 = A::width - A::iwidth;
+  static constexpr int f2 = B::width - B::iwidth;
+  static constexpr int wa = f1 >= f2 ? A::width : imax(A::width + f2 - f1 + 1, 1);
+  static constexpr int wb = f1 > f2 ? imax(B::width + f1 - f2, 1) : B::width;
+  static constexpr bool mixed = A::is_signed != B::is_signed;
+  static constexpr bool unsigned_order =
+      mixed && !(wa < 32 && wb < 32) && (A::is_signed ? wb >= wa : wa >= wb);
+  static constexpr int eq_bits = imax(imax(wa, wb), 32);
+  static constexpr bool wrap_eq = mixed && (A::is_signed ? wb : wa) >= eq_bits && eq_bits < 128;
+  typedef aligned<imax(A::iwidth + !A::is_signed, B::iwidth + !B::is_signed) + imax(f1, f2), A, B> al;
+  typedef typename al::C C;
+  static constexpr al align(const A& a, const B& b) {
+    al t(a, b);
+    if constexpr (B::omode == AP_SAT_SYM && B::is_signed && f1 > f2) {
+      if (b.is_min_code()) t.b = static_cast<C>(t.b + 1);
+    }
+    return t;
   }
-CPSDRIVE_NATIVE_FIXED_CMP(==)
-CPSDRIVE_NATIVE_FIXED_CMP(!=)
-CPSDRIVE_NATIVE_FIXED_CMP(<)
-CPSDRIVE_NATIVE_FIXED_CMP(<=)
-CPSDRIVE_NATIVE_FIXED_CMP(>)
-CPSDRIVE_NATIVE_FIXED_CMP(>=)
+  static constexpr int order(const A& a, const B& b) {
+    const al t = align(a, b);
+    if constexpr (unsigned_order) {
+      if (A::is_signed && t.a < 0) return 1;
+      if (B::is_signed && t.b < 0) return -1;
+    }
+    return t.a < t.b ? -1 : (t.a > t.b ? 1 : 0);
+  }
+  static constexpr bool equal(const A& a, const B& b) {
+    const al t = align(a, b);
+    if (t.a == t.b) return true;
+    if constexpr (wrap_eq) {
+      typedef typename unsigned_of<C>::type U;
+      return static_cast<U>(static_cast<U>(t.a) - static_cast<U>(t.b)) ==
+             (A::is_signed ? static_cast<U>(0) - (static_cast<U>(1) << eq_bits) : (static_cast<U>(1) << eq_bits));
+    }
+    return false;
+  }
+};
+
+}  // namespace detail
+
+#define CPSDRIVE_NATIVE_FIXED_CMP(OP, EXPR)                                     \
+  template <CPSDRIVE_NF_T1, CPSDRIVE_NF_T2>                                     \
+  constexpr bool operator OP(const CPSDRIVE_NF_A& a, const CPSDRIVE_NF_B& b) {  \
+    typedef detail::cmp_rules<CPSDRIVE_NF_A, CPSDRIVE_NF_B> R;                  \
+    return EXPR;                                                                \
+  }
+CPSDRIVE_NATIVE_FIXED_CMP(==, R::equal(a, b))
+CPSDRIVE_NATIVE_FIXED_CMP(!=, !R::equal(a, b))
+CPSDRIVE_NATIVE_FIXED_CMP(<, R::order(a, b) < 0)
+CPSDRIVE_NATIVE_FIXED_CMP(<=, R::order(a, b) <= 0)
+CPSDRIVE_NATIVE_FIXED_CMP(>, R::order(a, b) > 0)
+CPSDRIVE_NATIVE_FIXED_CMP(>=, R::order(a, b) >= 0)
 #undef CPSDRIVE_NATIVE_FIXED_CMP
 
 #undef CPSDRIVE_NF_T1
@@ -780,11 +828,24 @@ CPSDRIVE_NATIVE_FIXED_CMP(>=)
   constexpr auto operator OP(CTYPE a, const native_fixed<W, I, Q, O, N, S>& b) {               \
     return native_fixed<BITS, BITS, AP_TRN, AP_WRAP, 0, SG>(a) OP b;                           \
   }
+// ap_fixed declares `c / x` with the result type of `x / c` (its macro reuses one RType
+// for both operand orders): the quotient <S + BITS + max(F, 0), S + BITS + F> is
+// converted (AP_TRN, AP_WRAP) into <W + SG, I + SG>. Reproduced here bit for bit.
+#define CPSDRIVE_NATIVE_FIXED_INT_DIV(CTYPE, BITS, SG)                                             \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N, bool S>                                 \
+  constexpr auto operator/(const native_fixed<W, I, Q, O, N, S>& a, CTYPE b) {                     \
+    return a / native_fixed<BITS, BITS, AP_TRN, AP_WRAP, 0, SG>(b);                                \
+  }                                                                                                \
+  template <int W, int I, ap_q_mode Q, ap_o_mode O, int N, bool S>                                 \
+  constexpr auto operator/(CTYPE a, const native_fixed<W, I, Q, O, N, S>& b) {                     \
+    typedef typename detail::rtype<W, I, S, BITS, BITS, SG>::div R;                                \
+    return R(native_fixed<BITS, BITS, AP_TRN, AP_WRAP, 0, SG>(a) / b);                             \
+  }
 #define CPSDRIVE_NATIVE_FIXED_INT_OPS(CTYPE, BITS, SG) \
   CPSDRIVE_NATIVE_FIXED_INT_BIN(*, CTYPE, BITS, SG)    \
   CPSDRIVE_NATIVE_FIXED_INT_BIN(+, CTYPE, BITS, SG)    \
   CPSDRIVE_NATIVE_FIXED_INT_BIN(-, CTYPE, BITS, SG)    \
-  CPSDRIVE_NATIVE_FIXED_INT_BIN(/, CTYPE, BITS, SG)    \
+  CPSDRIVE_NATIVE_FIXED_INT_DIV(CTYPE, BITS, SG)       \
   CPSDRIVE_NATIVE_FIXED_INT_BIN(&, CTYPE, BITS, SG)    \
   CPSDRIVE_NATIVE_FIXED_INT_BIN(|, CTYPE, BITS, SG)    \
   CPSDRIVE_NATIVE_FIXED_INT_BIN(^, CTYPE, BITS, SG)    \
@@ -808,6 +869,7 @@ CPSDRIVE_NATIVE_FIXED_INT_OPS(long long, 64, true)
 CPSDRIVE_NATIVE_FIXED_INT_OPS(unsigned long long, 64, false)
 #undef CPSDRIVE_NATIVE_FIXED_INT_OPS
 #undef CPSDRIVE_NATIVE_FIXED_INT_BIN
+#undef CPSDRIVE_NATIVE_FIXED_INT_DIV
 
 #define CPSDRIVE_NATIVE_FIXED_DOUBLE_CMP(OP)                                         \
   template <int W, int I, ap_q_mode Q, ap_o_mode O, int N, bool S>                   \
