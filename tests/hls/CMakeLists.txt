@@ -90,3 +90,17 @@ cpsdrive_add_expected_failure(csim_testbench_rejects_bad_flag LABEL hls
 cpsdrive_add_expected_failure(csim_testbench_rejects_negative_count LABEL hls
   REGEX "--states: value '-5' is not a whole number"
   COMMAND $<TARGET_FILE:cpsdrive-hls-csim> --states -5)
+
+# Differential test of the native fixed-point type against Xilinx's ap_fixed on the API added
+# after the first campaign (division, bitwise, bit/range access, to_string, C-integer operand
+# widths, unsigned types, mixed-sign and AP_SAT_SYM comparisons). Only in a build configured
+# with -DCPSDRIVE_AP_FIXED_INCLUDE_DIR (the Xilinx headers are not part of this repository);
+# half_stub.h stands in for Vitis' hls_half.h. Xilinx's own code is not held to our warnings.
+if(CPSDRIVE_AP_FIXED_INCLUDE_DIR)
+  add_executable(hls_ap_fixed_diff ap_fixed_diff/diff_native_vs_ap_fixed.cpp)
+  target_include_directories(hls_ap_fixed_diff PRIVATE ${PROJECT_SOURCE_DIR}/hls/include)
+  target_include_directories(hls_ap_fixed_diff SYSTEM PRIVATE ${CPSDRIVE_AP_FIXED_INCLUDE_DIR})
+  target_compile_options(hls_ap_fixed_diff PRIVATE
+    -include ${CMAKE_CURRENT_SOURCE_DIR}/ap_fixed_diff/half_stub.h -w)
+  cpsdrive_add_program_test(ap_fixed_diff LABEL hls COMMAND $<TARGET_FILE:hls_ap_fixed_diff>)
+endif()

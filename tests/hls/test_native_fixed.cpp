@@ -372,3 +372,131 @@ TEST_CASE("+= into a word-wide wrapping accumulator equals the general acc = acc
   near_top += w16(1.0) * a16(4.0);
   CHECK(near_top.to_double() == Approx(-256.0 + 4.0 - std::ldexp(1.0, -23)));
 }
+
+// ---------------------------------------------------------------------------------------
+// The four deviations found against ap_fixed (issue 9, item 9) and the API added with them.
+// Expected values worked by hand from ap_fixed_base.h's rules.
+
+#include <sstream>
+#include <type_traits>
+
+#include "cpsdrive/hls/native_fixed_io.hpp"
+
+// A string literal used to convert to bool (giving 1.0); it is now refused at compile time.
+static_assert(!std::is_constructible_v<fixed<16, 6>, const char*>,
+              "fixed<16, 6> x = \"0.5\" must not compile");
+static_assert(!std::is_convertible_v<const char*, fixed<16, 6>>, "no implicit const char* conversion");
+
+TEST_CASE("small C integer operands have their own widths, as in ap_fixed", "[hls][fixed]") {
+  const fixed<16, 6> x(1.25);
+  // short is ap_fixed<16, 16>: the product is <32, 22>, so the raw shift wraps in 32 bits.
+  auto p = x * static_cast<short>(1000);
+  STATIC_REQUIRE(decltype(p)::width == 32);
+  STATIC_REQUIRE(decltype(p)::iwidth == 22);
+  REQUIRE((p << 12).to_double() == 925696.0);
+  // unsigned char is ap_ufixed<8, 8>, bool ap_ufixed<1, 1>, char signed <8, 8> (x86).
+  STATIC_REQUIRE(decltype(x * static_cast<unsigned char>(3))::width == 24);
+  STATIC_REQUIRE(decltype(x * static_cast<unsigned char>(3))::is_signed);
+  STATIC_REQUIRE(decltype(x * true)::width == 17);
+  STATIC_REQUIRE(decltype(x + static_cast<unsigned short>(1))::iwidth == 18);  // max(6, 16 + 1) + 1
+  STATIC_REQUIRE(decltype(x * 'a')::width == 24);
+  REQUIRE((x * static_cast<unsigned char>(3)).to_double() == 3.75);
+  REQUIRE((x + static_cast<unsigned>(4000000000U)).to_double() == 4000000001.25);
+}
+
+TEST_CASE("an AP_SAT_SYM right operand at its most negative code compares as -max", "[hls][fixed]") {
+  // b = fixed<6, 4, SAT_SYM> holding raw -32 (= -8.0), reachable only by raw access / shift.
+  typedef fixed<6, 4, AP_TRN, AP_SAT_SYM> sym;
+  const sym b = sym::from_raw(-32);
+  const fixed<8, 4> a(-7.9375);  // raw -127: below -max (-7.75) of b's type read in 4 fraction bits
+  // ap_fixed widens b to <8, 4, SAT_SYM>: raw -128 becomes -127, so a == b there.
+  REQUIRE(a == b);
+  REQUIRE_FALSE(a > b);
+  // With b on the left nothing is converted: the plain values compare.
+  REQUIRE(b < a);
+}
+
+TEST_CASE("unsigned types, ap_int / ap_uint, and operations with unsigned", "[hls][fixed]") {
+  const ufixed<8, 4> u(15.9375);  // max: raw 255
+  REQUIRE(u.raw() == 255);
+  REQUIRE(ufixed<8, 4>(-1.0).raw() == 0xF0);                       // wraps: low 8 bits of -16
+  REQUIRE(ufixed<8, 4, AP_TRN, AP_SAT>(-1.0).raw() == 0);           // saturates to 0
+  REQUIRE(ufixed<8, 4, AP_TRN, AP_SAT>(100.0).raw() == 255);
+  auto s = u + fixed<8, 4>(-1.0);  // <max(4 + 1, 4) + 1 + 4, 6> signed
+  STATIC_REQUIRE(decltype(s)::width == 10);
+  STATIC_REQUIRE(decltype(s)::is_signed);
+  REQUIRE(s.to_double() == 14.9375);
+  auto d = u - u;  // always signed
+  STATIC_REQUIRE(decltype(d)::is_signed);
+  const ap_uint<8> n(200);
+  const ap_int<8> m(-3);
+  REQUIRE((n * m).to_int() == -600);
+  REQUIRE(ap_uint<4>(17).to_uint() == 1U);
+  // A signed value compared with a 32-bit unsigned follows C: -1 < 1u is false.
+  REQUIRE_FALSE(fixed<16, 6>(-1.0) < 1U);
+  REQUIRE(fixed<16, 6>(-1.0) < static_cast<unsigned short>(1));  // both narrower than 32 bits
+}
+
+TEST_CASE("division has ap_fixed's result type and truncates toward zero", "[hls][fixed]") {
+  const fixed<16, 6> a(5.0);
+  const fixed<12, 3> b(-1.5);
+  auto q = a / b;  // <1 + 16 + 9, 1 + 6 + 9>
+  STATIC_REQUIRE(decltype(q)::width == 26);
+  STATIC_REQUIRE(decltype(q)::iwidth == 16);
+  // 5 / -1.5 = -3.333..., truncated to 10 fraction bits toward zero: -3413 / 1024.
+  REQUIRE(q.raw() == -3413);
+  // The one quotient needing a bit more than ap_fixed's 25-bit division word wraps there.
+  REQUIRE((fixed<16, 6>::from_raw(-32768) / fixed<12, 3>::from_raw(-1)).raw() == -(1 << 24));
+  // c / x has the type of x / c (ap_fixed's macro), here <17, 7>.
+  STATIC_REQUIRE(decltype(3 / a)::width == 17);
+  STATIC_REQUIRE(decltype(static_cast<short>(3) / a)::width == 17);
+  // The quotient itself is formed as <16, 16> / <16, 6>, with no fraction bits: 3 / 5 -> 0.
+  REQUIRE((static_cast<short>(3) / a).to_double() == 0.0);
+  REQUIRE((static_cast<short>(30) / a).to_double() == 6.0);
+  fixed<8, 4> c(7.0);
+  c /= 2;
+  REQUIRE(c.to_double() == 3.5);
+  REQUIRE((a / fixed<4, 2>(0.0)).raw() == 0);  // undefined in ap_fixed; 0 here
+}
+
+TEST_CASE("bitwise operators work on the aligned raw bits", "[hls][fixed]") {
+  const fixed<8, 4> a(1.5);   // 0001.1000
+  const fixed<8, 2> b(-0.75);  // 11.010000 -> aligned to 6 fraction bits
+  auto r = a & b;  // <max(4, 2) + max(4, 6), 4> = <10, 4>
+  STATIC_REQUIRE(decltype(r)::width == 10);
+  // a aligned: 96 (0b0001100000), b: -48 (0b1111010000); & = 0b0001000000 = 64 -> 1.0
+  REQUIRE(r.to_double() == 1.0);
+  REQUIRE((a | b).to_double() == -0.25);  // 0b1111110000 = -16 -> -0.25
+  REQUIRE((a ^ b).to_double() == -1.25);  // 0b1110110000 = -80
+  REQUIRE((~a).raw() == ~24);
+  REQUIRE((~ufixed<4, 4>(5)).raw() == 10);
+  REQUIRE(!fixed<8, 4>(0.0));
+}
+
+TEST_CASE("bit and range access read and write the W-bit word", "[hls][fixed]") {
+  fixed<8, 4> x(-1.5);  // raw -24 = 0b11101000
+  REQUIRE(std::as_const(x).range(7, 0) == 0xE8U);
+  REQUIRE(x.range(3, 0).to_uint64() == 8U);
+  REQUIRE(x[3]);
+  REQUIRE_FALSE(x[0]);
+  x[0] = true;
+  REQUIRE(x.raw() == -23);
+  x.range(7, 4) = 0x3;
+  REQUIRE(x.raw() == 0x39);
+  x.range() = 0xFFFF;  // only the low 8 bits are kept
+  REQUIRE(x.raw() == -1);
+  REQUIRE(fixed<8, 4>::length() == 8);
+}
+
+TEST_CASE("to_uint, to_int64, to_string(10) and operator<<", "[hls][fixed]") {
+  REQUIRE(fixed<40, 38>(-3.75).to_int64() == -3);
+  REQUIRE(fixed<16, 6>(-1.0).to_uint() == 0xFFFFFFFFU);
+  REQUIRE(fixed<8, 4>(-1.0625).to_string(10) == "-1.0625");
+  REQUIRE(fixed<8, 4>(3.0).to_string() == "3");
+  REQUIRE(fixed<8, 0>(0.00390625).to_string(10) == "0.00390625");
+  REQUIRE(fixed<4, 10>(-64.0).to_string(10) == "-64");
+  REQUIRE(ufixed<8, 8>(255).to_string(10) == "255");
+  std::ostringstream os;
+  os << fixed<8, 4>(2.25);
+  REQUIRE(os.str() == "2.25");
+}
