@@ -13,13 +13,21 @@
 //   * a default-constructed value is 0 (ap_fixed leaves it uninitialised);
 //   * NaN converts to 0. ap_fixed reads a NaN as +-1.m * 2^1024, so it gives 0 under
 //     AP_WRAP / AP_SAT_ZERO but the max (or min, by the NaN's sign bit) under AP_SAT and
-//     +-max under AP_SAT_SYM. +-inf behave exactly as in ap_fixed: saturate under the SAT
+//     +-max under AP_SAT_SYM. +-inf behave as in ap_fixed for |I| < 1026: saturate under the SAT
 //     modes, 0 under AP_SAT_ZERO and AP_WRAP (2^1024 wraps to 0);
 //   * doubles below 2^-1022 (subnormals) are converted exactly; ap_fixed misreads them;
 //   * to_int()/to_int64() of a negative value with I <= 0 is 0 (truncation toward zero);
 //     ap_fixed returns -1 for I == 0 and reads an uninitialised word for I < 0;
-//   * AP_WRAP_SM and N > 0 are not modelled (rejected at compile time); only the signed
-//     ap_fixed is modelled, there is no ap_ufixed counterpart.
+//   * AP_WRAP_SM and N > 0 are not modelled (rejected at compile time);
+//   * a string literal does not construct a value (ap_fixed parses it): refused at
+//     compile time instead of silently converting the pointer to bool;
+//   * |I| >= 1026 conversions from / to double and float give IEEE values (ap_fixed's
+//     give garbage there); to_string(10) is exact for W < I (ap_fixed drops bits);
+//   * division by zero gives 0 (undefined in ap_fixed); only to_string radix 10 exists.
+// ufixed / ap_ufixed (S = false), ap_int / ap_uint (<W, W>), C-integer operands at their
+// own widths, / & | ^ ~, x[i], x.range(hi, lo), to_uint / to_int64 and mixed-signedness
+// comparisons (which follow ap_private's C-like rules) were checked by
+// tests/hls/ap_fixed_diff; the text output lives in native_fixed_io.hpp.
 // Intermediate results may be up to 128 bits wide (e.g. a 64-bit by 64-bit product); a
 // stored value of more than 64 bits lives in an __int128 and cannot be accessed raw.
 //
