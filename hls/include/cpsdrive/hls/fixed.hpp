@@ -3,8 +3,9 @@
 // Role: one switch between cpsdrive's native bit-accurate type (default, no Xilinx headers
 // needed) and Xilinx's real ap_fixed (define CPSDRIVE_USE_AP_FIXED and put ap_fixed.h on
 // the include path; CMake does this when CPSDRIVE_AP_FIXED_INCLUDE_DIR is set).
-// Kernel code names types as `fixed<W, I, AP_RND_CONV, AP_SAT>` and reads or writes raw
-// words only through to_raw_bits()/from_raw_bits(), so it compiles unchanged on both.
+// Kernel code names types as `fixed<W, I, AP_RND_CONV, AP_SAT>` (or ufixed, ap_int,
+// ap_uint) and reads or writes raw words only through to_raw_bits()/from_raw_bits(), so it
+// compiles unchanged on both.
 // Zero is always written T(0): a default-constructed ap_fixed is uninitialised (the native
 // type's is 0, but kernel code must not rely on it).
 // Never depends on anything outside hls/.
@@ -44,6 +45,13 @@ using ::AP_WRAP_SM;
 
 template <int W, int I, ap_q_mode Q = AP_TRN, ap_o_mode O = AP_WRAP, int N = 0>
 using fixed = ::ap_fixed<W, I, Q, O, N>;
+template <int W, int I, ap_q_mode Q = AP_TRN, ap_o_mode O = AP_WRAP, int N = 0>
+using ufixed = ::ap_ufixed<W, I, Q, O, N>;
+// The native header spells these in cpsdrive::hls as well.
+using ::ap_fixed;
+using ::ap_int;
+using ::ap_ufixed;
+using ::ap_uint;
 
 // Two's-complement bits of x, sign-extended to 64 bits (W <= 64).
 template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>
