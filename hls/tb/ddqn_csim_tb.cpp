@@ -136,7 +136,8 @@ options parse(int argc, char** argv) {
   // An index past the last Q-value would perturb nothing and let the run pass: refuse it.
   const long q_values = static_cast<long>(o.n_states) * DDQN_N_ACTIONS;
   if (o.perturb_index >= q_values) {
-    std::fprintf(stderr, "%s: --perturb-golden: index %ld is past the last Q-value (%u states x %u actions = %ld)\n",
+    std::fprintf(stderr,
+                 "%s: --perturb-golden: index %ld is past the last Q-value (%u states x %u actions = %ld)\n",
                  program, o.perturb_index, o.n_states, DDQN_N_ACTIONS, q_values);
     std::exit(2);
   }
@@ -372,8 +373,9 @@ int main(int argc, char** argv) {
         dump_error = e.what();
       }
     }
-    log.check(dump_error.empty(), "raw results written",
-              dump_error.empty() ? opt.dump_path + " (" + std::to_string(dump_words) + " words)" : dump_error);
+    log.check(
+        dump_error.empty(), "raw results written",
+        dump_error.empty() ? opt.dump_path + " (" + std::to_string(dump_words) + " words)" : dump_error);
   }
 
   std::fprintf(log.text, "%s: %d check(s) failed\n", log.failures == 0 ? "PASS" : "FAIL", log.failures);

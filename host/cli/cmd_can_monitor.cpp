@@ -152,7 +152,8 @@ int run_can_encode(const encode_options& e) {
     }
     if (index < 0) throw usage_error(name + " has no signal '" + signal + "'");
     if (m->e2e && index == 0) {
-      throw usage_error(name + "." + signal + " is the E2E CRC, computed from the other signals: leave it out");
+      throw usage_error(name + "." + signal +
+                        " is the E2E CRC, computed from the other signals: leave it out");
     }
     if (given[index]) throw usage_error(name + "." + signal + " is given twice");
     double v = 0.0;
@@ -166,8 +167,8 @@ int run_can_encode(const encode_options& e) {
     if (st != fw::codec_status::ok) {
       char range[96];
       std::snprintf(range, sizeof range, "[%g, %g]", desc.min, desc.max);
-      throw usage_error(name + "." + signal + ": " + std::string(text) + " is outside its range " + range + " (" +
-                        fw::codec_status_name(st) + ")");
+      throw usage_error(name + "." + signal + ": " + std::string(text) + " is outside its range " + range +
+                        " (" + fw::codec_status_name(st) + ")");
     }
     values[index] = v;
     given[index] = true;

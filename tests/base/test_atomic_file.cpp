@@ -79,9 +79,9 @@ TEST_CASE("an abandoned atomic file keeps the old target and removes its temp fi
 
 TEST_CASE("an atomic file in a missing folder fails at once and names what and where", "[atomic_file]") {
   const fs::path target = fs::temp_directory_path() / "cpsdrive-no-such-folder" / "x.csv";
-  CHECK_THROWS_WITH(base::atomic_file(target, "demo log"),
-                    Catch::Contains("demo log '") && Catch::Contains("x.csv': cannot create") &&
-                        Catch::Contains("No such file or directory"));
+  CHECK_THROWS_WITH(base::atomic_file(target, "demo log"), Catch::Contains("demo log '") &&
+                                                               Catch::Contains("x.csv': cannot create") &&
+                                                               Catch::Contains("No such file or directory"));
 }
 
 TEST_CASE("replacing a file keeps its permission bits", "[atomic_file]") {
@@ -97,7 +97,8 @@ TEST_CASE("replacing a file keeps its permission bits", "[atomic_file]") {
   fs::remove_all(dir);
 }
 
-TEST_CASE("a symlink target is followed so the file behind it is replaced and the link stays", "[atomic_file]") {
+TEST_CASE("a symlink target is followed so the file behind it is replaced and the link stays",
+          "[atomic_file]") {
   const fs::path dir = fresh_dir("symlink");
   fs::create_directories(dir / "data");
   const fs::path real = dir / "data" / "log.csv";
@@ -175,7 +176,8 @@ int in_child(Body body) {
 
 }  // namespace
 
-TEST_CASE("SIGTERM or SIGINT in the middle of a write leaves the old file and no temp file", "[atomic_file]") {
+TEST_CASE("SIGTERM or SIGINT in the middle of a write leaves the old file and no temp file",
+          "[atomic_file]") {
   for (const int sig : {SIGTERM, SIGINT}) {
     INFO("signal " << sig);
     const fs::path dir = fresh_dir("signal");
@@ -224,6 +226,7 @@ TEST_CASE("a symlink loop is refused with its reason", "[atomic_file]") {
   const fs::path dir = fresh_dir("loop");
   fs::create_symlink("b", dir / "a");
   fs::create_symlink("a", dir / "b");
-  CHECK_THROWS_WITH(base::atomic_file(dir / "a", "test"), Catch::Contains("too many levels of symbolic links"));
+  CHECK_THROWS_WITH(base::atomic_file(dir / "a", "test"),
+                    Catch::Contains("too many levels of symbolic links"));
   fs::remove_all(dir);
 }

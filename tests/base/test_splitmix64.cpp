@@ -54,7 +54,7 @@ TEST_CASE("a normal draw takes exactly two uniforms, u1 = 1 - unit first", "[rng
   const double u2 = ref.next_unit();
   CHECK(z == std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2));
   CHECK(rng.state() == ref.state());
-  CHECK(base::box_muller(1.0, 0.3) == 0.0);                                  // ln 1 = 0
+  CHECK(base::box_muller(1.0, 0.3) == 0.0);                                    // ln 1 = 0
   CHECK(base::box_muller(std::exp(-0.5), 0.0) == Approx(1.0).epsilon(1e-15));  // sqrt(1) cos 0
 }
 
@@ -69,6 +69,6 @@ TEST_CASE("normal draws have mean 0 and variance 1", "[rng]") {
     sum_sq += z * z;
   }
   const double mean = sum / n;
-  CHECK(std::abs(mean) < 0.01);                              // 4.5 standard errors
+  CHECK(std::abs(mean) < 0.01);                             // 4.5 standard errors
   CHECK(std::abs(sum_sq / n - mean * mean - 1.0) < 0.015);  // about 4.7 standard errors
 }

@@ -39,7 +39,8 @@ enum class file_sync : unsigned char {
 class atomic_file {
  public:
   // Opens the temp file (or the device); throws std::runtime_error "<what> '<path>': <reason>".
-  atomic_file(std::filesystem::path target, std::string what) : target_(std::move(target)), what_(std::move(what)) {
+  atomic_file(std::filesystem::path target, std::string what)
+      : target_(std::move(target)), what_(std::move(what)) {
     namespace fs = std::filesystem;
     // The path to write: the target, or the file a symlink at the target leads to.
     // Links are followed one by one (a dangling link's file is created where it points), at most 40
@@ -157,8 +158,8 @@ class atomic_file {
 };
 
 // The whole of `text` as the new content of `target`, atomically (see atomic_file).
-inline void write_file_atomically(const std::filesystem::path& target, std::string_view text, std::string what,
-                                  file_sync sync = file_sync::none) {
+inline void write_file_atomically(const std::filesystem::path& target, std::string_view text,
+                                  std::string what, file_sync sync = file_sync::none) {
   atomic_file out(target, std::move(what));
   if (!text.empty()) std::fwrite(text.data(), 1, text.size(), out.get());
   out.commit(sync);
