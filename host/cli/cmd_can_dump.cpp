@@ -6,6 +6,7 @@
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -83,9 +84,12 @@ struct replay_options {
 
 int run_can_replay(const replay_options& r) {
   const std::string& path = r.log;
+  // A directory opens as a stream that reads nothing: it would replay as an empty log.
+  if (std::filesystem::is_directory(path)) throw std::runtime_error("the log '" + path + "' is a directory");
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open the log '" + path + "'");
   const host::can::parsed_log log = host::can::read_log(in);
+  if (in.bad()) throw std::runtime_error("cannot read the log '" + path + "'");
   if (log.error) {
     throw std::runtime_error(path + ":" + std::to_string(log.error->line) + ": " + log.error->message);
   }

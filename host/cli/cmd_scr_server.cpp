@@ -5,6 +5,7 @@
 // counters are then one JSON document on stdout.
 #include <algorithm>
 #include <atomic>
+#include <boost/asio/ip/address.hpp>
 #include <chrono>
 #include <csignal>
 #include <iostream>
@@ -120,7 +121,14 @@ command_runner setup_scr_server(CLI::App& app) {
       "Serves the cpsdrive world over TORCS' scr_server UDP protocol (SCR championship clients,\n"
       "gym_torcs' snakeoil). See docs/scr-protocol.md, section \"UDP server\".");
   opts.integer("--port", c->port, 0, 65535, "N", "UDP port; 0 = any free port (printed)");
-  opts.text("--bind", o.bind_address, "ADDR", "local address to bind");
+  // A malformed address is a bad command line (exit 2), checked before anything starts; an address
+  // that parses but cannot be bound (not this machine's, the port taken) is a runtime failure (exit 1).
+  opts.checked_text("--bind", o.bind_address, "ADDR", "local IPv4 or IPv6 address to bind",
+                    [](const std::string& text) -> std::string {
+                      boost::system::error_code ec;
+                      boost::asio::ip::make_address(text, ec);
+                      return ec ? "'" + text + "' is not an IPv4 or IPv6 address" : std::string();
+                    });
   opts.choice("--track", o.track, sim::builtin_track_names(), "NAME", "built-in track");
   opts.whole_number("--seed", o.seed, "N", "world seed (traffic, leader profile, random conditions)");
   opts.choice("--weather", c->weather, {"clear", "rain", "fog", "random"}, "W",
@@ -130,7 +138,8 @@ command_runner setup_scr_server(CLI::App& app) {
   opts.real("--cut-ins", c->cut_ins, 0.0, 60.0, "PER_MIN", "sudden lane changes per traffic car per minute");
   opts.whole_number("--max-steps", o.max_steps, "N",
                     "send ***shutdown*** and exit after N ticks in total; 0 = never");
-  opts.integer("--timeout-ms", c->timeout_ms, 0, 60000, "MS",
+  // At least 1 ms: with 0 the server would never read the socket and no control would ever apply.
+  opts.integer("--timeout-ms", c->timeout_ms, 1, 60000, "MS",
                "wait for a control reply per tick, then reuse the last one");
   opts.choice("--gearbox", c->gearbox, {"manual", "auto"}, "MODE",
               "manual (the client's gear, as TORCS) or auto (simulator shifts)");

@@ -21,9 +21,6 @@ cpsdrive_add_expected_failure(scr_server_unknown_track LABEL cli
 cpsdrive_add_expected_failure(scr_server_missing_value LABEL cli
   REGEX "--seed: needs a value"
   COMMAND $<TARGET_FILE:cpsdrive> scr-server --seed)
-cpsdrive_add_expected_failure(scr_server_bad_bind_address LABEL cli
-  REGEX "invalid bind address '999\\.1\\.1\\.1'"
-  COMMAND $<TARGET_FILE:cpsdrive> scr-server --port 0 --bind 999.1.1.1)
 
 # `cpsdrive render`: a short episode into the build folder (frames + overview), and its usage errors.
 cpsdrive_add_program_test(render_runs LABEL cli

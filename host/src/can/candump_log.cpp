@@ -18,6 +18,16 @@ int hex_value(char c) noexcept {
   return -1;
 }
 
+// Text from the input as an error shows it: in quotes, and cut after 48 characters, so a garbage
+// megabyte line does not come back whole on stderr.
+std::string quoted(std::string_view text) {
+  constexpr std::size_t shown = 48;
+  std::string q(1, '\'');  // appended piece by piece: g++ 12 warns falsely (-Wrestrict) on "'" + s + "'"
+  q.append(text.substr(0, shown));
+  if (text.size() <= shown) return q.append(1, '\'');
+  return q.append("...' (").append(std::to_string(text.size())).append(" characters)");
+}
+
 log_error bad(std::string message) {
   return log_error{0, std::move(message)};
 }
@@ -62,15 +72,15 @@ std::string format_log_line(const log_entry& e) {
 
 std::variant<frame, log_error> parse_frame(std::string_view t) {
   const std::size_t hash = t.find('#');
-  if (hash == std::string_view::npos) return bad("no '#' between id and data in '" + std::string(t) + "'");
+  if (hash == std::string_view::npos) return bad("no '#' between id and data in " + quoted(t));
   const std::string_view id_text = t.substr(0, hash);
   if (id_text.size() != 3 && id_text.size() != 8) {
-    return bad("id '" + std::string(id_text) + "' must have 3 (standard) or 8 (extended) hex digits");
+    return bad("id " + quoted(id_text) + " must have 3 (standard) or 8 (extended) hex digits");
   }
   std::uint32_t id = 0;
   for (char c : id_text) {
     const int v = hex_value(c);
-    if (v < 0) return bad("id '" + std::string(id_text) + "' is not hexadecimal");
+    if (v < 0) return bad("id " + quoted(id_text) + " is not hexadecimal");
     id = id * 16 + static_cast<std::uint32_t>(v);
   }
   frame f{};
@@ -92,11 +102,10 @@ std::variant<frame, log_error> parse_frame(std::string_view t) {
     f.remote = true;
     if (rest.size() == 2) {
       const int dlc = hex_value(rest[1]);
-      if (dlc < 0 || dlc > 8)
-        return bad("remote frame DLC '" + std::string(rest.substr(1)) + "' is not 0..8");
+      if (dlc < 0 || dlc > 8) return bad("remote frame DLC " + quoted(rest.substr(1)) + " is not 0..8");
       f.len = static_cast<std::uint8_t>(dlc);
     } else if (rest.size() > 2) {
-      return bad("unexpected text after the remote frame's DLC: '" + std::string(rest) + "'");
+      return bad("unexpected text after the remote frame's DLC: " + quoted(rest));
     }
     return f;
   }
@@ -105,7 +114,7 @@ std::variant<frame, log_error> parse_frame(std::string_view t) {
     if (f.error) return bad("an error frame cannot be a CAN FD frame");
     if (rest.size() < 2) return bad("CAN FD frame without its flags digit after '##'");
     const int flags = hex_value(rest[1]);
-    if (flags < 0) return bad("CAN FD flags '" + std::string(1, rest[1]) + "' are not a hex digit");
+    if (flags < 0) return bad("CAN FD flags " + quoted(rest.substr(1, 1)) + " are not a hex digit");
     f.fd = true;
     f.brs = (flags & 1) != 0;
     f.esi = (flags & 2) != 0;
@@ -118,12 +127,12 @@ std::variant<frame, log_error> parse_frame(std::string_view t) {
       ++i;
       continue;
     }
-    if (i + 1 >= rest.size()) return bad("odd number of hex digits in the data '" + std::string(rest) + "'");
+    if (i + 1 >= rest.size()) return bad("odd number of hex digits in the data " + quoted(rest));
     const int hi = hex_value(rest[i]);
     const int lo = hex_value(rest[i + 1]);
-    if (hi < 0 || lo < 0) return bad("data '" + std::string(rest) + "' is not hexadecimal");
+    if (hi < 0 || lo < 0) return bad("data " + quoted(rest) + " is not hexadecimal");
     if (len >= max_len) {
-      return bad("more than " + std::to_string(max_len) + " data bytes in '" + std::string(rest) + "'");
+      return bad("more than " + std::to_string(max_len) + " data bytes in " + quoted(rest));
     }
     f.data[len++] = static_cast<std::uint8_t>(hi * 16 + lo);
     i += 2;
@@ -142,7 +151,7 @@ std::variant<log_entry, log_error> parse_log_line(std::string_view line) {
   const std::string_view stamp = line.substr(1, close - 1);
   const std::size_t dot = stamp.find('.');
   if (dot == std::string_view::npos || stamp.size() - dot - 1 != 6) {
-    return bad("timestamp '" + std::string(stamp) + "' is not seconds.microseconds (6 digits)");
+    return bad("timestamp " + quoted(stamp) + " is not seconds.microseconds (6 digits)");
   }
   long long sec = 0;
   long long usec = 0;
@@ -150,11 +159,11 @@ std::variant<log_entry, log_error> parse_log_line(std::string_view line) {
   const auto r2 = std::from_chars(stamp.data() + dot + 1, stamp.data() + stamp.size(), usec);
   if (r1.ec != std::errc{} || r1.ptr != stamp.data() + dot || r2.ec != std::errc{} ||
       r2.ptr != stamp.data() + stamp.size() || sec < 0 || usec < 0) {
-    return bad("timestamp '" + std::string(stamp) + "' is not a number");
+    return bad("timestamp " + quoted(stamp) + " is not a number");
   }
   // The time is kept in int64 nanoseconds (until the year 2262): a larger second count would overflow.
   if (sec > std::chrono::duration_cast<std::chrono::seconds>(std::chrono::nanoseconds::max()).count() - 1) {
-    return bad("timestamp '" + std::string(stamp) + "' is out of range");
+    return bad("timestamp " + quoted(stamp) + " is out of range");
   }
   std::string_view rest = line.substr(close + 1);
   if (rest.empty() || rest[0] != ' ') return bad("expected a space after the timestamp");

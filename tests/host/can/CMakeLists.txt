@@ -57,6 +57,11 @@ endif()
 cpsdrive_add_expected_failure(can_replay_needs_a_log LABEL can
   REGEX "--log is required"
   COMMAND $<TARGET_FILE:cpsdrive> can-replay)
+# A directory given as the log is refused by name (it used to replay as an empty log), before any
+# interface is opened.
+cpsdrive_add_expected_failure(can_replay_refuses_a_directory LABEL can
+  REGEX "the log '.*' is a directory"
+  COMMAND $<TARGET_FILE:cpsdrive> can-replay --interface vcan0 --log ${CMAKE_CURRENT_SOURCE_DIR})
 cpsdrive_add_expected_failure(can_dump_bad_count LABEL can
   REGEX "--count: value 'x' is not a non-negative integer"
   COMMAND $<TARGET_FILE:cpsdrive> can-dump --count x)

@@ -65,6 +65,18 @@ TEST_CASE("bad frame text is refused with the reason", "[can][log]") {
   CHECK(parse_error("123##").find("without its flags digit") != std::string::npos);
 }
 
+TEST_CASE("an error quotes at most 48 characters of a huge bad line and says how long it was", "[can][log]") {
+  const std::string huge = "123#" + std::string(10'000'000, 'Z');
+  const std::string e = parse_error(huge);
+  CHECK(e.size() < 200);
+  CHECK(
+      e ==
+      "data 'ZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZ...' (10000000 characters) is not hexadecimal");
+  const auto line = parse_log_line("(" + std::string(5'000'000, '1') + ".000000) vcan0 123#00");
+  REQUIRE(std::holds_alternative<log_error>(line));
+  CHECK(std::get<log_error>(line).message.size() < 200);
+}
+
 TEST_CASE("log lines round-trip in candump -L format", "[can][log]") {
   log_entry e{};
   e.time = std::chrono::seconds(1700000000) + std::chrono::microseconds(123456);

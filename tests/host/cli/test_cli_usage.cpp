@@ -117,6 +117,10 @@ TEST_CASE("bad command lines exit 2 with the option and the value named on stder
       {{"render", "--view", "side"},
        "cpsdrive render: --view: unknown value 'side' (one of: follow, north, track)"},
       {{"scr-server", "--port", "70000"}, "cpsdrive scr-server: --port: value 70000 not in range [0, 65535]"},
+      {{"scr-server", "--timeout-ms", "0"},
+       "cpsdrive scr-server: --timeout-ms: value 0 not in range [1, 60000]"},
+      {{"scr-server", "--bind", "999.1.1.1"},
+       "cpsdrive scr-server: --bind: '999.1.1.1' is not an IPv4 or IPv6 address"},
       {{"scr-server", "--gearbox", "cvt"},
        "cpsdrive scr-server: --gearbox: unknown value 'cvt' (one of: manual, auto)"},
       // repeated options and flags, positionals where none are allowed, missing required options
@@ -135,7 +139,8 @@ TEST_CASE("bad command lines exit 2 with the option and the value named on stder
        "cpsdrive can-encode: ACTUATION.crc is the E2E CRC, computed from the other signals: leave it out"},
       {{"can-encode", "--message", "ACTUATION", "steer=abc"},
        "cpsdrive can-encode: ACTUATION.steer: 'abc' is not a number"},
-      {{"can-encode", "--message", "ACTUATION", "steer"}, "cpsdrive can-encode: expected signal=value, got 'steer'"},
+      {{"can-encode", "--message", "ACTUATION", "steer"},
+       "cpsdrive can-encode: expected signal=value, got 'steer'"},
       // unknown commands
       {{"teleport"}, "cpsdrive: unknown command 'teleport'"},
       {{"--bogus"}, "cpsdrive: unknown option '--bogus' (see cpsdrive --help)"},
