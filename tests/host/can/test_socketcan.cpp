@@ -35,6 +35,22 @@ socketcan_options on(const char* iface) {
 
 using cpsdrive::test::run_until;
 
+// Send calls whose first `failures` attempts fail with `err` (counting every attempt in *attempts
+// when given), then reach the kernel: a controller whose queue is full for a while.
+socketcan_syscalls sends_failing_first(int failures, int err, int* attempts = nullptr) {
+  socketcan_syscalls calls;
+  calls.send = [failures, err, attempts](int fd, const void* buf, unsigned long len) mutable -> long {
+    if (attempts != nullptr) ++*attempts;
+    if (failures > 0) {
+      --failures;
+      errno = err;
+      return -1;
+    }
+    return socketcan_syscalls::standard().send(fd, buf, len);
+  };
+  return calls;
+}
+
 // Collects every frame the bus receives into `out`.
 void receive_frames(socketcan_bus& bus, std::vector<frame>& out) {
   receive_each(bus, [&out](const frame& f) {
@@ -217,17 +233,7 @@ TEST_CASE("socketcan: a flood beyond the receive buffer is counted by SO_RXQ_OVF
 
 TEST_CASE("socketcan: ENOBUFS is retried with backoff, then gives up with queue_full", "[uml][socketcan]") {
   asio::io_context io;
-  int refusals = 3;
-  socketcan_syscalls calls;
-  calls.send = [&](int fd, const void* buf, unsigned long len) -> long {
-    if (refusals > 0) {
-      --refusals;
-      errno = ENOBUFS;
-      return -1;
-    }
-    return socketcan_syscalls::standard().send(fd, buf, len);
-  };
-  socketcan_bus tx(io, on("vcan0"), calls);
+  socketcan_bus tx(io, on("vcan0"), sends_failing_first(3, ENOBUFS));
   socketcan_bus rx(io, on("vcan0"));
   std::vector<frame> got;
   receive_frames(rx, got);
@@ -314,19 +320,8 @@ TEST_CASE("socketcan: a full send buffer (EAGAIN) makes async_send wait on the e
   // non-blocking send on a full buffer. The event loop must keep running meanwhile (a timer fires) and
   // the frame must go out once the socket is writable, without counting ENOBUFS retries.
   asio::io_context io;
-  int full = 2;
   int calls_made = 0;
-  socketcan_syscalls calls;
-  calls.send = [&](int fd, const void* buf, unsigned long len) -> long {
-    ++calls_made;
-    if (full > 0) {
-      --full;
-      errno = EAGAIN;
-      return -1;
-    }
-    return socketcan_syscalls::standard().send(fd, buf, len);
-  };
-  socketcan_bus tx(io, on("vcan0"), calls);
+  socketcan_bus tx(io, on("vcan0"), sends_failing_first(2, EAGAIN, &calls_made));
   socketcan_bus rx(io, on("vcan0"));
   std::vector<frame> got;
   receive_frames(rx, got);
