@@ -36,7 +36,7 @@ void print_status(const host::scr_server& server, const char* what, double steps
   const host::scr_server_stats s = server.stats();
   std::cerr << "scr-server: " << what << ", steps " << s.steps << " (" << static_cast<long>(steps_per_s)
             << "/s), timeouts " << s.timeouts << ", ignored datagrams " << s.garbage << ", restarts "
-            << s.restarts << "\n";
+            << s.restarts << ", clients taken over " << s.takeovers << "\n";
 }
 
 struct scr_server_cli {
@@ -106,6 +106,7 @@ int run_scr_server(scr_server_cli& c) {
                 {"identifications", s.identifications},
                 {"restarts", s.restarts},
                 {"controls_received", s.controls_received},
+                {"takeovers", s.takeovers},
                 {"wall_seconds", wall_s},
                 {"steps_per_second", static_cast<double>(s.steps) / wall_s}});
   }
@@ -141,6 +142,9 @@ command_runner setup_scr_server(CLI::App& app) {
   // At least 1 ms: with 0 the server would never read the socket and no control would ever apply.
   opts.integer("--timeout-ms", c->timeout_ms, 1, 60000, "MS",
                "wait for a control reply per tick, then reuse the last one");
+  opts.whole_number("--lost-after", o.lost_after_ticks, "TICKS",
+                    "the client counts as lost after TICKS ticks without a reply; another client's init "
+                    "then starts a new race; 0 = never");
   opts.choice("--gearbox", c->gearbox, {"manual", "auto"}, "MODE",
               "manual (the client's gear, as TORCS) or auto (simulator shifts)");
   opts.choice("--restart-seed", c->restart_seed, {"same", "next"}, "MODE",

@@ -121,6 +121,7 @@ scr_server_stats scr_server::stats() const {
   s.identifications = identifications_.load();
   s.restarts = restarts_.load();
   s.controls_received = controls_received_.load();
+  s.takeovers = takeovers_.load();
   return s;
 }
 
@@ -145,6 +146,31 @@ step_outcome scr_server::finish() {
   return step_outcome::finished;
 }
 
+void scr_server::identify_sender(const scr::scr_init& init) {
+  impl_->client = impl_->sender;
+  impl_->has_client = true;
+  beams_ = scr::make_track_beams(init.angles_deg);
+  clock_ = {};
+  last_controls_ = {};
+  silent_ticks_ = 0;
+  episode_steps_.store(0);
+  next_tick_ = clock_type::now();
+  send_text(scr::identified_reply);
+  count(identifications_);
+  identified_.store(true);
+}
+
+void scr_server::reset_race() {
+  if (options_.on_restart == restart_seed::next) ++seed_;
+  world_.reset(seed_);
+  clock_ = {};
+  last_controls_ = {};
+}
+
+bool scr_server::client_lost() const {
+  return options_.lost_after_ticks > 0 && silent_ticks_ >= options_.lost_after_ticks;
+}
+
 step_outcome scr_server::wait_for_init() {
   const auto deadline = clock_type::now() + options_.init_poll;
   while (const auto n = impl_->receive_until(deadline, stop_requested_)) {
@@ -155,16 +181,7 @@ step_outcome scr_server::wait_for_init() {
       count(garbage_);
       continue;
     }
-    impl_->client = impl_->sender;
-    impl_->has_client = true;
-    beams_ = scr::make_track_beams(init.angles_deg);
-    clock_ = {};
-    last_controls_ = {};
-    episode_steps_.store(0);
-    next_tick_ = clock_type::now();
-    send_text(scr::identified_reply);
-    count(identifications_);
-    identified_.store(true);
+    identify_sender(init);
     return step_outcome::identified;
   }
   if (stop_requested_.load()) return finish();
@@ -186,16 +203,29 @@ step_outcome scr_server::tick() {
   while (!answered) {
     const auto n = impl_->receive_until(deadline, stop_requested_);
     if (!n) break;
-    if (impl_->sender != impl_->client || *n > max_client_message_bytes) {
+    if (*n > max_client_message_bytes) {
       count(garbage_);
       continue;
     }
     const std::string_view datagram(impl_->buf.data(), *n);
+    if (impl_->sender != impl_->client) {
+      // A stranger's init takes over only once the client is lost: a new race for the new client.
+      const scr::scr_init init = client_lost() ? scr::parse_init(datagram) : scr::scr_init{};
+      if (!init.accepted) {
+        count(garbage_);
+        continue;
+      }
+      count(takeovers_);
+      reset_race();
+      identify_sender(init);
+      return step_outcome::identified;
+    }
     const scr::scr_init init = scr::parse_init(datagram);
     if (init.accepted) {
       // The client missed ***identified*** and resends its init (snakeoil does, every second):
       // identify it again rather than apply the init as all-default controls.
       beams_ = scr::make_track_beams(init.angles_deg);
+      silent_ticks_ = 0;
       send_text(scr::identified_reply);
       count(identifications_);
       continue;
@@ -210,16 +240,18 @@ step_outcome scr_server::tick() {
     count(controls_received_);
   }
   if (stop_requested_.load()) return finish();
-  if (!answered) count(timeouts_);  // the last controls are reused, as scr_server does
+  if (answered) {
+    silent_ticks_ = 0;
+  } else {
+    count(timeouts_);  // the last controls are reused, as scr_server does
+    ++silent_ticks_;
+  }
 
   // (meta 1): scr_server marks the race for restart; the next race waits for a new identification.
   if (answered && last_controls_.meta == 1) {
     send_text(scr::restart_msg);
     count(restarts_);
-    if (options_.on_restart == restart_seed::next) ++seed_;
-    world_.reset(seed_);
-    clock_ = {};
-    last_controls_ = {};
+    reset_race();
     identified_.store(false);
     return step_outcome::restarted;
   }

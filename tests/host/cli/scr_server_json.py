@@ -55,7 +55,7 @@ def main():
     except ValueError as e:
         fail("stdout is not one JSON document (%s): %r" % (e, out))
     expect = {"command": "scr-server", "port": port, "bind_address": "127.0.0.1", "steps": STEPS,
-              "identifications": 1, "restarts": 0}
+              "identifications": 1, "restarts": 0, "takeovers": 0}
     for key, value in expect.items():
         if doc.get(key) != value:
             fail("%s: expected %r, got %r in %s" % (key, value, doc.get(key), out))

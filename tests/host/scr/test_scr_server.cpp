@@ -341,3 +341,56 @@ TEST_CASE("scr server runs the race in the configured weather with the actuation
     CHECK(srv.world().state().ego_controls.brake == (k >= 2 ? 1.0 : 0.0));
   }
 }
+
+TEST_CASE("scr server hands a lost client's session to a new client with a new race", "[host][scr]") {
+  host::scr_server_options o = test_options();
+  o.lost_after_ticks = 3;
+  host::scr_server srv(o);
+  scr_test_client first;
+  scr_test_client second;
+  identify(srv, first);
+  test::parsed_state s;
+  for (int i = 0; i < 10; ++i) s = tick_with(srv, first, "(accel 1)(gear 4)");
+  CHECK(s.get("distRaced") > 2.0);
+
+  // The first client vanishes without (meta 1). While it is not yet lost, another sender's init is
+  // a stranger's datagram: ignored, and the race goes on for the first client.
+  second.send("SCR(init)", srv.port());
+  REQUIRE(srv.step() == step_outcome::ticked);
+  CHECK(!second.receive(30ms).has_value());
+  CHECK(srv.stats().takeovers == 0);
+  for (int i = 0; i < 2; ++i) REQUIRE(srv.step() == step_outcome::ticked);  // 3 silent ticks in all
+  CHECK(srv.stats().timeouts == 3);
+
+  // Now it is lost: the next init from anyone takes over, in a new race from the start.
+  second.send("SCR(init)", srv.port());
+  REQUIRE(srv.step() == step_outcome::identified);
+  CHECK(second.receive(wait) == identified);
+  CHECK(srv.stats().takeovers == 1);
+  CHECK(srv.stats().identifications == 2);
+  const test::parsed_state r = tick_with(srv, second, "(accel 1)");
+  CHECK(r.get("distRaced") == 0.0);
+  CHECK(r.get("curLapTime") == 0.0);
+  // The old client is now the stranger: its late controls are ignored and it gets no states.
+  while (first.receive(30ms)) {
+  }
+  first.send("(accel 0)(brake 1)", srv.port());
+  tick_with(srv, second, "(accel 1)");
+  CHECK(!first.receive(30ms).has_value());
+  CHECK(srv.stats().episode_steps == 2);
+}
+
+TEST_CASE("scr server with lost-after 0 never hands the session over", "[host][scr]") {
+  host::scr_server_options o = test_options();
+  o.lost_after_ticks = 0;
+  host::scr_server srv(o);
+  scr_test_client first;
+  scr_test_client second;
+  identify(srv, first);
+  for (int i = 0; i < 5; ++i) REQUIRE(srv.step() == step_outcome::ticked);  // silent
+  second.send("SCR(init)", srv.port());
+  REQUIRE(srv.step() == step_outcome::ticked);
+  CHECK(!second.receive(30ms).has_value());
+  CHECK(srv.stats().takeovers == 0);
+  CHECK(srv.stats().garbage == 1);
+}

@@ -19,6 +19,7 @@
 
 #include "cpsdrive/sim/conditions.hpp"
 #include "cpsdrive/host/scr/scr_bridge.hpp"
+#include "cpsdrive/host/scr/scr_codec.hpp"
 #include "cpsdrive/sim/world.hpp"
 
 namespace cpsdrive::host {
@@ -41,6 +42,12 @@ struct scr_server_options {
   bool end_on_crash = false;  // ***shutdown*** when the ego collides or leaves the road
   scr::scr_gearbox gearbox = scr::scr_gearbox::manual;
   restart_seed on_restart = restart_seed::same;
+  // A client that vanishes without (meta 1) (killed, crashed, its host gone) would hold the server
+  // for good. After this many consecutive ticks without a reply from it (100 = 1 s at the default
+  // 10 ms timeout), the client counts as lost: another sender's init then starts a new race for
+  // that sender (world reset as on a restart). Before that, other senders are ignored, so a second
+  // client cannot hijack a live session. 0 = never hand over.
+  std::uint64_t lost_after_ticks = 100;
   // How long one step() waits for an identification before returning step_outcome::waiting.
   std::chrono::milliseconds init_poll{100};
 };
@@ -54,6 +61,7 @@ struct scr_server_stats {
   std::uint64_t identifications = 0;    // ***identified*** replies sent
   std::uint64_t restarts = 0;           // (meta 1) handled
   std::uint64_t controls_received = 0;  // control messages applied
+  std::uint64_t takeovers = 0;          // a lost client replaced by a new one (lost_after_ticks)
 };
 
 enum class step_outcome : unsigned char {
@@ -98,6 +106,9 @@ class scr_server {
   step_outcome wait_for_init();
   step_outcome tick();
   step_outcome finish();
+  bool client_lost() const;
+  void identify_sender(const scr::scr_init& init);
+  void reset_race();
   void send_text(std::string_view text);
   void count(std::atomic<std::uint64_t>& counter) { counter.fetch_add(1, std::memory_order_relaxed); }
 
@@ -109,13 +120,14 @@ class scr_server {
   scr::scr_sensors sensors_{};
   scr::scr_controls last_controls_{};  // reused on a timeout; defaults until the first reply
   std::uint64_t seed_ = 0;
+  std::uint64_t silent_ticks_ = 0;  // consecutive ticks without a valid reply from the client
   std::chrono::steady_clock::time_point next_tick_{};  // --realtime schedule
 
   std::atomic<bool> stop_requested_{false};
   std::atomic<bool> finished_{false};
   std::atomic<bool> identified_{false};
   std::atomic<std::uint64_t> steps_{0}, episode_steps_{0}, timeouts_{0}, garbage_{0}, identifications_{0},
-      restarts_{0}, controls_received_{0};
+      restarts_{0}, controls_received_{0}, takeovers_{0};
 };
 
 }  // namespace cpsdrive::host
