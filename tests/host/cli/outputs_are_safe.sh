@@ -1,6 +1,7 @@
 #!/bin/sh
-# Output files as the commands treat them (issue 9, base/atomic_file.hpp's rule): a refused run
-# leaves an existing output untouched, a replaced file keeps its mode, a FIFO stays a FIFO and gets
+# Output files as the commands treat them (issue 9, base/atomic_file.hpp's rule): a refused run of
+# any command that writes a file (drive, render, can-dump, can-bench, the C-sim bench) leaves an
+# existing output untouched, an unwritable output is an error naming it, a replaced file keeps its mode, a FIFO stays a FIFO and gets
 # the data, a directory is refused by name, and no temp file is ever left beside the output.
 # Usage: outputs_are_safe.sh path/to/cpsdrive path/to/cpsdrive-hls-csim
 set -eu
@@ -41,6 +42,56 @@ if "$cpsdrive" drive --steps 5 --quiet --out "$work/dir" 2> "$work/err"; then fa
 grep -q "dir': is a directory" "$work/err" || fail "unclear error for a directory: $(cat "$work/err")"
 if "$csim" --states 10 --dump "$work/dir" > /dev/null 2> "$work/err"; then fail "csim --dump into a directory passed"; fi
 [ -z "$(ls "$work/dir")" ] || fail "something was written into the directory"
+
+# 5. Every command that writes a file, refused (bad command line: exit 2; runtime failure: exit 1),
+#    leaves the existing output as it was: same bytes, same mode, same modification time.
+keeps() {  # keeps EXPECTED_EXIT FILE COMMAND...: run COMMAND, then check its exit code and FILE.
+  expected=$1 file=$2
+  shift 2
+  before=$(stat -c '%a %Y %s' "$file")
+  cp "$file" "$work/expected"
+  set +e
+  "$@" > /dev/null 2> "$work/err"
+  code=$?
+  set -e
+  [ "$code" = "$expected" ] || fail "'$*' exited $code, expected $expected: $(cat "$work/err")"
+  [ -s "$work/err" ] || fail "'$*' failed without a message"
+  cmp -s "$file" "$work/expected" || fail "'$*' changed $file"
+  [ "$(stat -c '%a %Y %s' "$file")" = "$before" ] || fail "'$*' touched $file"
+}
+printf 'previous output\n' > "$work/kept"
+chmod 640 "$work/kept"
+touch -d '2020-01-01 00:00:00' "$work/kept"
+keeps 2 "$work/kept" "$cpsdrive" drive --steps 0 --out "$work/kept"
+keeps 2 "$work/kept" "$cpsdrive" drive --weather snow --out "$work/kept"
+keeps 2 "$work/kept" "$cpsdrive" drive --track nowhere --out "$work/kept"
+keeps 2 "$work/kept" "$cpsdrive" can-dump --seconds -1 --out "$work/kept"
+keeps 1 "$work/kept" "$cpsdrive" can-dump --interface nosuchcan9 --out "$work/kept"
+keeps 2 "$work/kept" "$cpsdrive" can-bench --round-trips 0 --json-file "$work/kept"
+keeps 1 "$work/kept" "$cpsdrive" can-bench --interface nosuchcan9 --round-trips 4 --json-file "$work/kept"
+keeps 2 "$work/kept" "$csim" --states 0 --dump "$work/kept"
+keeps 2 "$work/kept" "$csim" --perturb-golden 90000:1 --dump "$work/kept"
+mkdir "$work/frames"
+cp "$work/kept" "$work/frames/frame_00000.png"
+cp "$work/kept" "$work/frames/overview.png"
+touch -d '2020-01-01 00:00:00' "$work/frames/frame_00000.png" "$work/frames/overview.png"
+for frame in frame_00000.png overview.png; do
+  keeps 2 "$work/frames/$frame" "$cpsdrive" render --steps 5 --size 1x1 --out "$work/frames"
+  keeps 2 "$work/frames/$frame" "$cpsdrive" render --steps 5 --every 0 --out "$work/frames"
+done
+
+# 6. Output files that cannot be written are errors that name the file: exit 1, never 0.
+# (The C-sim bench reports every check, this one too, on stdout: the name may be on either stream.)
+write_fails() {  # write_fails WHAT COMMAND...
+  what=$1
+  shift
+  if "$@" > "$work/out" 2> "$work/err"; then fail "'$*' exited 0 writing to $what"; fi
+  cat "$work/out" "$work/err" | grep -q "$what" || fail "'$*' did not name $what: $(cat "$work/err")"
+}
+write_fails /dev/full "$cpsdrive" drive --steps 5 --quiet --out /dev/full
+write_fails /dev/full "$csim" --states 3 --dump /dev/full
+write_fails "$work/kept/sub" "$cpsdrive" render --steps 5 --quiet --out "$work/kept/sub"
+write_fails "$work/no/such/dir/x.csv" "$cpsdrive" drive --steps 5 --quiet --out "$work/no/such/dir/x.csv"
 
 no_temp_files || fail "temp files left: $(ls "$work")"
 echo "outputs_are_safe: ok"
