@@ -488,11 +488,22 @@ TEST_CASE("bit and range access read and write the W-bit word", "[hls][fixed]") 
   REQUIRE(fixed<8, 4>::length() == 8);
 }
 
-TEST_CASE("to_uint, to_int64, to_string(10) and operator<<", "[hls][fixed]") {
+TEST_CASE("to_uint, to_int64, to_string in every radix and operator<<", "[hls][fixed]") {
   REQUIRE(fixed<40, 38>(-3.75).to_int64() == -3);
   REQUIRE(fixed<16, 6>(-1.0).to_uint() == 0xFFFFFFFFU);
   REQUIRE(fixed<8, 4>(-1.0625).to_string(10) == "-1.0625");
-  REQUIRE(fixed<8, 4>(3.0).to_string() == "3");
+  REQUIRE(fixed<8, 4>(3.0).to_string(10) == "3");
+  // ap_fixed's default radix is 2; the integer part has I + 1 bits, and a '0' goes in front when
+  // the top digit's high bit would otherwise read as a sign.
+  REQUIRE(fixed<8, 4>(3.0).to_string() == "0b011");
+  REQUIRE(fixed<8, 4>(-1.0625).to_string() == "0b11110.1111");  // radix 2: always the raw bits
+  REQUIRE(fixed<8, 4>(-1.0625).to_string(16) == "-0x1.1p0");   // signed: '-' and the magnitude
+  REQUIRE(fixed<8, 4>(-1.0625).to_string(16, false) == "0x1e.fp0");
+  REQUIRE(fixed<8, 4>(-1.0625).to_string(8, false) == "0o36.74");  // 3-bit groups, last one padded
+  REQUIRE(fixed<8, 4>(0.0).to_string(16) == "0x0");
+  REQUIRE(fixed<5, 0>(0.25).to_string(2) == "0b0.01000");
+  REQUIRE(ufixed<8, 8>(255).to_string(16) == "0x0ff");
+  REQUIRE(fixed<8, 4>(1.0).to_string(7).empty());  // not a radix ap_fixed has
   REQUIRE(fixed<8, 0>(0.00390625).to_string(10) == "0.00390625");
   REQUIRE(fixed<4, 10>(-64.0).to_string(10) == "-64");
   REQUIRE(ufixed<8, 8>(255).to_string(10) == "255");

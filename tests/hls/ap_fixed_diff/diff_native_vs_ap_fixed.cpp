@@ -1,6 +1,6 @@
 // Differential test: cpsdrive's native fixed-point type against Xilinx's ap_fixed on the
 // API added after the first differential campaign (division, & | ^ ~, bit and range access,
-// to_string(10) / to_uint / to_int64, C-integer operands at their own widths (bool, char,
+// to_string(radix, sign) for radix 2/8/10/16 / to_uint / to_int64, C-integer operands at their own widths (bool, char,
 // short, unsigned ...), unsigned types, and the AP_SAT_SYM comparison corner).
 // Built only when CMake is given -DCPSDRIVE_AP_FIXED_INCLUDE_DIR (the Xilinx headers are
 // not part of this repository); see docs/hls-kernel.md. Every case compares result types
@@ -153,9 +153,16 @@ void unary_and_access(int count) {
     }
     // ap_fixed's to_string drops integer bits when W < I (F < 0): a documented deviation.
     if (T::width >= T::iwidth) {
-    const std::string ns = n.to_string(10);
-    const std::string as = a.to_string(10);
-    report(ns == as, "to_string(10)", [&] { return ns + " vs " + as; });
+      for (const int radix : {2, 8, 10, 16}) {
+        for (const bool sign : {false, true}) {
+          const std::string ns = n.to_string(radix, sign);
+          const std::string as = a.to_string(static_cast<unsigned char>(radix), sign);
+          report(ns == as, "to_string(radix, sign)", [&] { return ns + " vs " + as; });
+        }
+      }
+      const std::string nd = n.to_string();
+      const std::string ad = a.to_string();
+      report(nd == ad, "to_string()", [&] { return nd + " vs " + ad; });
     }
     const int lo = static_cast<int>(g_rng() % T::width);
     const int hi = lo + static_cast<int>(g_rng() % (T::width - lo));

@@ -22,8 +22,9 @@
 //   * a string literal does not construct a value (ap_fixed parses it): refused at
 //     compile time instead of silently converting the pointer to bool;
 //   * |I| >= 1026 conversions from / to double and float give IEEE values (ap_fixed's
-//     give garbage there); to_string(10) is exact for W < I (ap_fixed drops bits);
-//   * division by zero gives 0 (undefined in ap_fixed); only to_string radix 10 exists.
+//     give garbage there);
+//   * division by zero gives 0 (undefined in ap_fixed); to_string with a radix other than
+//     2, 8, 10, 16 gives "" (ap_fixed asserts), and for W < I it prints the exact value.
 // ufixed / ap_ufixed (S = false), ap_int / ap_uint (<W, W>), C-integer operands at their
 // own widths, / & | ^ ~, x[i], x.range(hi, lo), to_uint / to_int64 and mixed-signedness
 // comparisons (which follow ap_private's C-like rules) were checked by
@@ -409,11 +410,14 @@ class native_fixed {
   constexpr bool is_neg() const { return raw_ < 0; }
   // True for a signed type's most negative code (-2^(W-1) LSBs).
   constexpr bool is_min_code() const { return S && static_cast<calc_t>(raw_) == -kMax - 1; }
-  // ap_fixed's decimal to_string(10), e.g. "-1.25": exact, all fraction digits. Needs
-  // cpsdrive/hls/native_fixed_io.hpp (which brings <string>; the kernel never includes it).
+  // ap_fixed's to_string(radix = 2, sign = S): "0b0101.1", "-0x1.8p0", "-1.25" (radix 10,
+  // exact, every fraction digit). Needs cpsdrive/hls/native_fixed_io.hpp (which brings <string>;
+  // the kernel never includes it). A radix other than 2, 8, 10 and 16 (ap_fixed asserts) gives "".
   template <class D = void>
-  auto to_string(int radix = 10) const {
-    return native_fixed_to_string(*this, radix, static_cast<D*>(nullptr));
+  auto to_string(int radix = 2, bool sign = S) const {
+    using text = decltype(native_fixed_to_string(*this, radix, sign, static_cast<D*>(nullptr)));
+    if (radix != 2 && radix != 8 && radix != 10 && radix != 16) return text();
+    return native_fixed_to_string(*this, radix, sign, static_cast<D*>(nullptr));
   }
 
   explicit operator double() const { return to_double(); }
