@@ -17,6 +17,9 @@ constexpr base::arg_check require{"cpsdrive::sim metrics"};
 double clamp_unit(double x) {
   return std::clamp(x, -1.0, 1.0);
 }
+double clamp_pedal(double x) {
+  return std::clamp(x, 0.0, 1.0);
+}
 
 stat_summary summarise(const running_stats& s) {
   stat_summary out;
@@ -56,17 +59,28 @@ double running_stats::sample_std() const {
   return std::sqrt(std::max(0.0, sample_variance()));
 }
 
-double action_similarity(const driving_action& ego, const driving_action& reference) {
-  require(std::isfinite(ego.steer) && std::isfinite(ego.accel) && std::isfinite(reference.steer) &&
-              std::isfinite(reference.accel),
+double action_similarity(const driving_action& ego, const driving_action& reference, similarity_form form) {
+  require(std::isfinite(ego.steer) && std::isfinite(ego.throttle) && std::isfinite(ego.brake) &&
+              std::isfinite(reference.steer) && std::isfinite(reference.throttle) &&
+              std::isfinite(reference.brake),
           "actions must be finite");
   const double d_steer = std::abs(clamp_unit(ego.steer) - clamp_unit(reference.steer));
-  const double d_accel = std::abs(clamp_unit(ego.accel) - clamp_unit(reference.accel));
-  return 1.0 - (d_steer + d_accel) / 4.0;
+  const double ego_throttle = clamp_pedal(ego.throttle);
+  const double ego_brake = clamp_pedal(ego.brake);
+  const double ref_throttle = clamp_pedal(reference.throttle);
+  const double ref_brake = clamp_pedal(reference.brake);
+  if (form == similarity_form::steer_accel) {
+    const double d_accel = std::abs((ego_throttle - ego_brake) - (ref_throttle - ref_brake));
+    return 1.0 - (d_steer + d_accel) / 4.0;
+  }
+  // Each channel divided by its range, so each difference is in [0, 1] and so is their mean.
+  const double d_throttle = std::abs(ego_throttle - ref_throttle);
+  const double d_brake = std::abs(ego_brake - ref_brake);
+  return 1.0 - (d_steer / 2.0 + d_throttle + d_brake) / 3.0;
 }
 
-episode_metrics::episode_metrics(double headway_min_speed_mps)
-    : headway_min_speed_mps_(headway_min_speed_mps) {
+episode_metrics::episode_metrics(double headway_min_speed_mps, similarity_form form)
+    : headway_min_speed_mps_(headway_min_speed_mps), form_(form) {
   require(std::isfinite(headway_min_speed_mps) && headway_min_speed_mps > 0.0,
           "headway speed threshold must be finite and > 0");
 }
@@ -77,7 +91,7 @@ void episode_metrics::add_step(const metrics_step& s) {
   require(std::isfinite(s.reward), "reward must be finite");
   require(!std::isnan(s.gap_m) && s.gap_m >= 0.0, "gap must be >= 0 (+infinity = no car ahead)");
   require(std::isfinite(s.lane_centre_offset_m), "lane-centre offset must be finite");
-  const double similarity = action_similarity(s.ego_action, s.reference_action);
+  const double similarity = action_similarity(s.ego_action, s.reference_action, form_);
 
   collided_ = collided_ || s.collided;
   total_reward_ += s.reward;
@@ -89,7 +103,7 @@ void episode_metrics::add_step(const metrics_step& s) {
 }
 
 void episode_metrics::reset() {
-  *this = episode_metrics(headway_min_speed_mps_);
+  *this = episode_metrics(headway_min_speed_mps_, form_);
 }
 
 episode_summary episode_metrics::summary() const {

@@ -42,6 +42,10 @@ float to_float(double v) {
 
 }  // namespace
 
+std::size_t observation_size_of(observation_layout layout) noexcept {
+  return layout == observation_layout::paper_12 ? 12 : observation_size;
+}
+
 vehicle_controls action_to_controls(int action) {
   if (action < 0 || action >= env_action_count) {
     throw std::invalid_argument("cpsdrive::sim platoon_env: action " + std::to_string(action) +
@@ -58,6 +62,9 @@ vehicle_controls action_to_controls(int action) {
 
 platoon_env::platoon_env(env_config config) : config_(std::move(config)), world_(config_.world) {
   config_.reward.lane_half_width_m = 0.5 * world_.road().lane_width_m();
+  if (std::isnan(config_.response_delay_s) || std::isinf(config_.response_delay_s)) {
+    throw std::invalid_argument("cpsdrive::sim platoon_env: response_delay_s must be finite (< 0 = auto)");
+  }
   if (beams_.angles_rad.size() != observation_beams) {
     throw std::logic_error("cpsdrive::sim platoon_env: default beams are not nine");
   }
@@ -68,6 +75,11 @@ observation platoon_env::reset(std::uint64_t seed) {
   world_.reset(seed);
   prev_lane_ = world_.ego_lane();
   since_lane_change_s_ = infinity;
+  const world_state& st = world_.state();
+  prev_ego_speed_mps_ = st.ego.vx_mps;
+  const lane_neighbor ahead = world_.car_ahead(world_.ego_lane(), st.ego_projection.s_m);
+  prev_ahead_car_ = ahead.present ? ahead.car : -1;
+  prev_ahead_speed_mps_ = ahead.speed_mps;
   done_ = false;
   obs_ = sense_observation();
   return obs_;
@@ -89,6 +101,9 @@ observation platoon_env::sense_observation() {
   obs[10] =
       to_float(std::clamp(std::isfinite(st.ego_controls.brake) ? st.ego_controls.brake : 0.0, 0.0, 1.0));
   obs[11] = to_float(static_cast<double>(st.ego.gear) / obs_gear_scale);
+  // The paper's 12 inputs end here. Its layout reads the same sensors with the same noise draws, so
+  // entries 0..11 equal the default layout's; the rest stays 0 and needs no computing.
+  if (config_.layout == observation_layout::paper_12) return obs;
   obs[12] = to_float(st.ego_projection.offset_m / road.half_width_m());
   const double heading_error = base::wrap_pi(st.ego.yaw_rad - st.ego_projection.heading_rad);
   obs[13] = to_float(std::clamp(heading_error / std::numbers::pi, -1.0, 1.0));
@@ -119,7 +134,16 @@ step_result platoon_env::step_controls(const vehicle_controls& controls) {
   const lane_neighbor ahead = world_.car_ahead(lane, s_m);
   in.gap_m = ahead.present ? ahead.gap_m : infinity;
   in.leader_speed_mps = ahead.present ? std::max(ahead.speed_mps, 0.0) : 0.0;
-  in.ego_accel_mps2 = st.ego.accel_long_mps2;
+  // Eq. 9 over the control step. The ego's IMU value (accel_long_mps2) is one 2 ms substep's; the
+  // finite difference is the paper's definition and serves every car alike, traffic included. A car
+  // that was not ahead a step ago (a cut-in, a lane change) has no previous speed: 0 until it has.
+  in.ego_accel_mps2 = (st.ego.vx_mps - prev_ego_speed_mps_) / control_step_s;
+  in.leader_accel_mps2 = ahead.present && ahead.car == prev_ahead_car_
+                             ? (ahead.speed_mps - prev_ahead_speed_mps_) / control_step_s
+                             : 0.0;
+  in.response_delay_s = config_.response_delay_s >= 0.0
+                            ? config_.response_delay_s
+                            : static_cast<double>(st.conditions.actuation_delay_steps + 1) * control_step_s;
   const bool lane_change =
       prev_lane_ != track::off_road_lane && lane != track::off_road_lane && lane != prev_lane_;
   if (lane_change) {
@@ -148,11 +172,17 @@ step_result platoon_env::step_controls(const vehicle_controls& controls) {
   r.info.lane_change = lane_change;
   r.info.step = st.step;
   r.info.time_s = st.time_s;
+  r.info.ego_accel_mps2 = in.ego_accel_mps2;
+  r.info.ahead_accel_mps2 = in.leader_accel_mps2;
+  r.info.response_delay_s = in.response_delay_s;
   const world_config& wc = world_.config();
   r.terminated = (st.collision && wc.terminate_on_collision) || (st.off_road && wc.terminate_on_off_road);
   r.truncated = !r.terminated && st.step >= wc.max_episode_steps;
   r.obs = obs_ = sense_observation();
 
+  prev_ego_speed_mps_ = st.ego.vx_mps;
+  prev_ahead_car_ = ahead.present ? ahead.car : -1;
+  prev_ahead_speed_mps_ = ahead.speed_mps;
   if (lane_change) since_lane_change_s_ = 0.0;
   if (lane != track::off_road_lane) prev_lane_ = lane;
   done_ = r.terminated || r.truncated;

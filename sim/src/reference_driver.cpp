@@ -132,8 +132,8 @@ vehicle_controls reference_driver::act(const world& w) {
 }
 
 driving_action to_driving_action(const vehicle_controls& c) noexcept {
-  return driving_action{std::clamp(c.steer, -1.0, 1.0),
-                        std::clamp(c.throttle, 0.0, 1.0) - std::clamp(c.brake, 0.0, 1.0)};
+  return driving_action{std::clamp(c.steer, -1.0, 1.0), std::clamp(c.throttle, 0.0, 1.0),
+                        std::clamp(c.brake, 0.0, 1.0)};
 }
 
 int nearest_action(const vehicle_controls& c) noexcept {

@@ -284,7 +284,7 @@ lane_neighbor world::nearest_in_lane(int lane, double s_m, double direction, std
     if (i == skip || lane < r.lane_lo || lane > r.lane_hi) continue;
     const double distance = direction * signed_ds(s_m, r.s_m);
     if (distance > 0.0 && (!best.present || distance < best_distance)) {
-      best = {true, std::max(0.0, distance - config_.car_length_m), r.speed_mps};
+      best = {true, std::max(0.0, distance - config_.car_length_m), r.speed_mps, static_cast<int>(i)};
       best_distance = distance;
     }
   }

@@ -12,7 +12,7 @@ cpsdrive_add_catch_test(sim_vehicle_tests LABEL sim
 
 # Unit tests of the reward terms and evaluation metrics (docs/sim-reward-metrics.md).
 cpsdrive_add_catch_test(sim_reward_tests LABEL sim
-  SOURCES test_reward.cpp test_metrics.cpp
+  SOURCES test_reward.cpp test_reward_paper.cpp test_metrics.cpp
   LIBS cpsdrive_sim_reward)
 
 # Unit tests of the traffic and reference-driver models (docs/sim-traffic.md).

@@ -29,16 +29,16 @@ metrics_step step(double speed_mps, double distance_m, double reward, driving_ac
   return s;
 }
 
-// The hand-made episode of the docs: four 0.5 s steps.
+// The hand-made episode of the docs: four 0.5 s steps. Actions are (steer, throttle, brake).
 //   speed   10, 12, 14, 16 m/s      distance 5, 6, 7, 8 m       reward 1, 0.5, -0.5, 2
 //   ego/ref identical | opposite extremes | steer 0.5 vs 0 | identical
 //   gap     20, 24, none, 8 m       offset 0.1, -0.3, 0, 0.2 m
-episode_summary hand_episode() {
-  episode_metrics m;
-  m.add_step(step(10.0, 5.0, 1.0, {0.2, 0.4}, {0.2, 0.4}, 20.0, 0.1));
-  m.add_step(step(12.0, 6.0, 0.5, {1.0, 1.0}, {-1.0, -1.0}, 24.0, -0.3));
-  m.add_step(step(14.0, 7.0, -0.5, {0.5, 0.0}, {0.0, 0.0}, inf, 0.0));
-  m.add_step(step(16.0, 8.0, 2.0, {-0.3, -0.6}, {-0.3, -0.6}, 8.0, 0.2));
+episode_summary hand_episode(similarity_form form = similarity_form::paper_steer_throttle_brake) {
+  episode_metrics m(0.5, form);
+  m.add_step(step(10.0, 5.0, 1.0, {0.2, 0.4, 0.0}, {0.2, 0.4, 0.0}, 20.0, 0.1));
+  m.add_step(step(12.0, 6.0, 0.5, {1.0, 1.0, 0.0}, {-1.0, 0.0, 1.0}, 24.0, -0.3));
+  m.add_step(step(14.0, 7.0, -0.5, {0.5, 0.0, 0.0}, {0.0, 0.0, 0.0}, inf, 0.0));
+  m.add_step(step(16.0, 8.0, 2.0, {-0.3, 0.0, 0.6}, {-0.3, 0.0, 0.6}, 8.0, 0.2));
   return m.summary();
 }
 
@@ -51,16 +51,42 @@ episode_summary episode_with(double total_reward, bool collided) {
 }  // namespace
 
 TEST_CASE("identical actions are fully similar and opposite extremes not at all", "[metrics][similarity]") {
-  CHECK(action_similarity({0.3, -0.7}, {0.3, -0.7}) == 1.0);
-  // (|1 - -1| + |1 - -1|) / 4 = 1 -> similarity 0
-  CHECK(action_similarity({1.0, 1.0}, {-1.0, -1.0}) == 0.0);
-  CHECK(action_similarity({-1.0, 1.0}, {1.0, -1.0}) == 0.0);
+  // Eq. 16 on (steer, throttle, brake): 1 - (|d steer| / 2 + |d throttle| + |d brake|) / 3.
+  CHECK(action_similarity({0.3, 0.7, 0.1}, {0.3, 0.7, 0.1}) == 1.0);
+  // full left, full throttle against full right, full brake: (2/2 + 1 + 1) / 3 = 1 -> 0
+  CHECK(action_similarity({1.0, 1.0, 0.0}, {-1.0, 0.0, 1.0}) == 0.0);
+  CHECK(action_similarity({-1.0, 0.0, 1.0}, {1.0, 1.0, 0.0}) == 0.0);
+  // out-of-range actions are clamped (steer to [-1, 1], pedals to [0, 1]): (3, 2, -1) acts as (1, 1, 0)
+  CHECK(action_similarity({3.0, 2.0, -1.0}, {-1.0, 0.0, 1.0}) == 0.0);
+}
+
+TEST_CASE("behaviour similarity of hand-computed middle cases", "[metrics][similarity]") {
+  // steer only, opposite: 1 - (2/2) / 3 = 2/3
+  CHECK(action_similarity({1.0, 0.3, 0.0}, {-1.0, 0.3, 0.0}) == Approx(2.0 / 3.0).margin(1e-12));
+  // steer 0.5 against 0: 1 - (0.5/2) / 3 = 1 - 0.25/3 = 11/12 = 0.9166667
+  CHECK(action_similarity({0.5, 0.0, 0.0}, {0.0, 0.0, 0.0}) == Approx(11.0 / 12.0).margin(1e-12));
+  // throttle 0.8 against brake 0.5: 1 - (0 + 0.8 + 0.5) / 3 = 1 - 1.3/3 = 0.5666667
+  CHECK(action_similarity({0.0, 0.8, 0.0}, {0.0, 0.0, 0.5}) == Approx(1.0 - 1.3 / 3.0).margin(1e-12));
+  // every channel part-way: steer 0.2 vs -0.2 (0.4/2 = 0.2), throttle 0.5 vs 0.2 (0.3), brake 0 vs 0.1
+  // (0.1): 1 - 0.6 / 3 = 0.8
+  CHECK(action_similarity({0.2, 0.5, 0.0}, {-0.2, 0.2, 0.1}) == Approx(0.8).margin(1e-12));
+}
+
+TEST_CASE("the combined steer and accel form of behaviour similarity is still available",
+          "[metrics][similarity]") {
+  // Before issue 10 the only form: 1 - (|d steer| + |d (throttle - brake)|) / 4.
+  constexpr auto old_form = similarity_form::steer_accel;
+  CHECK(action_similarity({0.3, 0.7, 0.0}, {0.3, 0.7, 0.0}, old_form) == 1.0);
+  // accel +1 against -1, steer opposite: (2 + 2) / 4 = 1 -> 0
+  CHECK(action_similarity({1.0, 1.0, 0.0}, {-1.0, 0.0, 1.0}, old_form) == 0.0);
   // one channel opposite, the other identical: 1 - 2/4 = 0.5
-  CHECK(action_similarity({1.0, 0.0}, {-1.0, 0.0}) == Approx(0.5).margin(1e-12));
+  CHECK(action_similarity({1.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}, old_form) == Approx(0.5).margin(1e-12));
   // 1 - (0.5 + 0) / 4 = 0.875
-  CHECK(action_similarity({0.5, 0.0}, {0.0, 0.0}) == Approx(0.875).margin(1e-12));
-  // out-of-range actions are clamped to [-1, 1]: (3, 3) acts as (1, 1)
-  CHECK(action_similarity({3.0, 3.0}, {-1.0, -1.0}) == 0.0);
+  CHECK(action_similarity({0.5, 0.0, 0.0}, {0.0, 0.0, 0.0}, old_form) == Approx(0.875).margin(1e-12));
+  // Where the forms differ: both pedals at 0.5 against coasting is accel 0 = 0 for the old form (1),
+  // but two channels half apart for Eq. 16: 1 - (0.5 + 0.5) / 3 = 2/3.
+  CHECK(action_similarity({0.0, 0.5, 0.5}, {0.0, 0.0, 0.0}, old_form) == 1.0);
+  CHECK(action_similarity({0.0, 0.5, 0.5}, {0.0, 0.0, 0.0}) == Approx(2.0 / 3.0).margin(1e-12));
 }
 
 TEST_CASE("a hand-made episode gives the hand-worked metrics", "[metrics][episode]") {
@@ -74,8 +100,10 @@ TEST_CASE("a hand-made episode gives the hand-worked metrics", "[metrics][episod
   // mean 13; deviations -3, -1, 1, 3; population variance (9 + 1 + 1 + 9) / 4 = 5; std sqrt(5)
   CHECK(e.mean_speed_mps == Approx(13.0).margin(1e-12));
   CHECK(e.speed_std_mps == Approx(std::sqrt(5.0)).margin(1e-12));
-  // similarities 1, 0, 0.875, 1 -> mean 2.875 / 4 = 0.71875
-  CHECK(e.behaviour_similarity == Approx(0.71875).margin(1e-12));
+  // similarities 1, 0, 11/12, 1 -> mean (35/12) / 4 = 35/48 = 0.7291667
+  CHECK(e.behaviour_similarity == Approx(35.0 / 48.0).margin(1e-12));
+  // the combined form gives 1, 0, 0.875, 1 -> 2.875 / 4 = 0.71875 (the figure before issue 10)
+  CHECK(hand_episode(similarity_form::steer_accel).behaviour_similarity == Approx(0.71875).margin(1e-12));
   // headways 20/10 = 2, 24/12 = 2, (no car ahead), 8/16 = 0.5 -> mean 4.5/3 = 1.5, min 0.5
   CHECK(e.headway_samples == 3);
   CHECK(e.mean_time_headway_s == Approx(1.5).margin(1e-12));
@@ -148,7 +176,7 @@ TEST_CASE("the aggregate of the hand-made episode repeated keeps its values with
   agg.add_episode(hand_episode());
   agg.add_episode(hand_episode());
   const aggregate_summary a = agg.summary();
-  CHECK(a.behaviour_similarity.mean == Approx(0.71875).margin(1e-12));
+  CHECK(a.behaviour_similarity.mean == Approx(35.0 / 48.0).margin(1e-12));
   CHECK(a.behaviour_similarity.std_dev == Approx(0.0).margin(1e-12));
   CHECK(a.distance_m.mean == Approx(26.0).margin(1e-12));
   CHECK(a.speed_std_mps.mean == Approx(std::sqrt(5.0)).margin(1e-12));
@@ -186,7 +214,8 @@ TEST_CASE("episode_metrics rejects impossible steps", "[metrics]") {
   CHECK_THROWS_AS(m.add_step(step(-1.0, 0.0, 0.0, {}, {}, inf, 0.0)), std::invalid_argument);
   CHECK_THROWS_AS(m.add_step(step(1.0, -1.0, 0.0, {}, {}, inf, 0.0)), std::invalid_argument);
   CHECK_THROWS_AS(m.add_step(step(1.0, 0.0, std::nan(""), {}, {}, inf, 0.0)), std::invalid_argument);
-  CHECK_THROWS_AS(m.add_step(step(1.0, 0.0, 0.0, {std::nan(""), 0.0}, {}, inf, 0.0)), std::invalid_argument);
+  CHECK_THROWS_AS(m.add_step(step(1.0, 0.0, 0.0, {0.0, std::nan(""), 0.0}, {}, inf, 0.0)),
+                  std::invalid_argument);
   CHECK_THROWS_AS(episode_metrics(0.0), std::invalid_argument);
   // a rejected step leaves the accumulator untouched
   CHECK(m.summary().timesteps == 0);

@@ -107,9 +107,17 @@ TEST_CASE("nearest_action maps continuous controls onto the nine DDQN actions", 
   CHECK(nearest_action(command_for_test(0.6, 0.0, 0.0)) == 1 * 3 + 2);
   CHECK(nearest_action(command_for_test(0.0, 0.4, -0.9)) == 2 * 3 + 0);
   CHECK(nearest_action(command_for_test(0.3, 0.0, 0.1)) == 1 * 3 + 1);
+  // throttle 0.2, brake 0.7, steer -0.4: the three channels of Eq. 16, and accel() = 0.2 - 0.7
   const driving_action d = to_driving_action(command_for_test(0.2, 0.7, -0.4));
   CHECK(d.steer == -0.4);
-  CHECK(d.accel == Approx(-0.5));
+  CHECK(d.throttle == 0.2);
+  CHECK(d.brake == 0.7);
+  CHECK(d.accel() == Approx(-0.5));
+  // out of range: clamped per channel
+  const driving_action big = to_driving_action(command_for_test(1.5, -0.2, 2.0));
+  CHECK(big.steer == 1.0);
+  CHECK(big.throttle == 1.0);
+  CHECK(big.brake == 0.0);
 }
 
 TEST_CASE("reference driver stays in the platoon lane behind a leader on a free road", "[sim][driver]") {

@@ -155,16 +155,16 @@ TEST_CASE("a legitimate lane change earns a bonus and an illegitimate one a pena
   CHECK(legit.legitimate_lane_change == Approx(0.2).margin(1e-12));
   CHECK(legit.illegitimate_lane_change == 0.0);
   CHECK(legit.irrational_lane_change == 0.0);
-  // total: speed 1 + 0.2 = 1.2
-  CHECK(legit.total == Approx(1.2).margin(1e-12));
+  // total: speed 1 + RF_dist 1 (no car ahead) + 0.2 = 2.2 (1.2 before RF_dist, issue 10)
+  CHECK(legit.total == Approx(2.2).margin(1e-12));
 
   in.lane_change_legitimate = false;
   const reward_terms illegit = compute_reward(in);
   CHECK(illegit.legitimate_lane_change == 0.0);
   CHECK(illegit.illegitimate_lane_change == Approx(-1.0).margin(1e-12));
   CHECK(illegit.irrational_lane_change == 0.0);
-  // total: 1 - 1 = 0
-  CHECK(illegit.total == Approx(0.0).margin(1e-12));
+  // total: 1 + 1 - 1 = 1
+  CHECK(illegit.total == Approx(1.0).margin(1e-12));
   CHECK(illegit.total < legit.total);
 }
 
@@ -200,16 +200,17 @@ TEST_CASE("no lane-change term is paid on a step without a lane change", "[rewar
 }
 
 TEST_CASE("a crash dominates every other term", "[reward][crash]") {
-  // Best possible step with a crash: speed 1, gap 0, legitimate change 0.2, centred: 1.2 - 10 = -8.8
+  // Best possible step with a crash: speed 1, RF_dist 1 (no car ahead), safe gap 0, legitimate change
+  // 0.2, centred: 2.2 - 10 = -7.8
   reward_inputs best = cruising(30.0, 30.0);
   best.lane_change_started = true;
   best.lane_change_legitimate = true;
   best.crashed = true;
   const reward_terms crash = compute_reward(best);
   CHECK(crash.crash == Approx(-10.0).margin(1e-12));
-  CHECK(crash.total == Approx(-8.8).margin(1e-12));
-  // Worst possible step without a crash: speed -1 (3x target), touching (-1), illegitimate and
-  // irrational change (-1.5), a lane off centre (-0.2): -3.7 > -8.8
+  CHECK(crash.total == Approx(-7.8).margin(1e-12));
+  // Worst possible step without a crash: speed -1 (3x target), touching (RF_dist -1, safe gap -1),
+  // illegitimate and irrational change (-1.5), a lane off centre (-0.2): -4.7 > -7.8
   reward_inputs worst = following_example_a(0.0);
   worst.ego_speed_mps = 90.0;
   worst.target_speed_mps = 30.0;
@@ -217,7 +218,8 @@ TEST_CASE("a crash dominates every other term", "[reward][crash]") {
   worst.time_since_last_lane_change_s = 0.0;
   worst.lane_centre_offset_m = 3.75;
   const reward_terms no_crash = compute_reward(worst);
-  CHECK(no_crash.total == Approx(-3.7).margin(1e-12));
+  CHECK(no_crash.distance == Approx(-1.0).margin(1e-12));
+  CHECK(no_crash.total == Approx(-4.7).margin(1e-12));
   CHECK(crash.total < no_crash.total);
 }
 
@@ -235,8 +237,9 @@ TEST_CASE("the lane-centre term grows with the offset up to half a lane", "[rewa
 }
 
 TEST_CASE("the total is the sum of the terms (worked example of the docs)", "[reward]") {
-  // speed 1 - 10/40 = 0.75; d_safe 17 m with gap 8.5 m: -0.5; legitimate change: +0.2;
-  // offset 0.9375 m: -0.1. Total 0.35.
+  // speed 1 - 10/40 = 0.75; Eq. 7 at equal speeds and no acceleration: 0, so p_dist = 2 m and
+  // RF_dist = 1 - 2/8.5 = 13/17; RSS d_safe 17 m with gap 8.5 m: -0.5; legitimate change: +0.2;
+  // offset 0.9375 m: -0.1. Total 0.35 + 13/17 = 1.1147059.
   reward_inputs in = following_example_a(8.5);
   in.target_speed_mps = 40.0;
   in.lane_change_started = true;
@@ -245,13 +248,39 @@ TEST_CASE("the total is the sum of the terms (worked example of the docs)", "[re
   in.lane_centre_offset_m = 0.9375;
   const reward_terms r = compute_reward(in);
   CHECK(r.speed == Approx(0.75).margin(1e-12));
+  CHECK(r.paper_safe_distance_m == Approx(2.0).margin(1e-12));
+  CHECK(r.distance == Approx(13.0 / 17.0).margin(1e-12));
   CHECK(r.safe_distance == Approx(-0.5).margin(1e-12));
   CHECK(r.legitimate_lane_change == Approx(0.2).margin(1e-12));
   CHECK(r.lane_centre == Approx(-0.1).margin(1e-12));
-  CHECK(r.total == Approx(0.35).margin(1e-12));
-  CHECK(r.total == Approx(r.speed + r.safe_distance + r.legitimate_lane_change + r.illegitimate_lane_change +
-                          r.irrational_lane_change + r.crash + r.lane_centre)
+  CHECK(r.total == Approx(0.35 + 13.0 / 17.0).margin(1e-12));
+  CHECK(r.total == Approx(r.speed + r.distance + r.safe_distance + r.legitimate_lane_change +
+                          r.illegitimate_lane_change + r.irrational_lane_change + r.crash + r.lane_centre)
                        .margin(1e-15));
+  // The groups of Eq. 20: safe = 13/17 - 0.5, speed 0.75, legitimate 0.2 - 0.1, efficiency 0.
+  CHECK(r.safe_group == Approx(13.0 / 17.0 - 0.5).margin(1e-12));
+  CHECK(r.speed_group == Approx(0.75).margin(1e-12));
+  CHECK(r.legitimate_group == Approx(0.1).margin(1e-12));
+  CHECK(r.efficiency_group == 0.0);
+  CHECK(r.total ==
+        Approx(r.safe_group + r.speed_group + r.legitimate_group + r.efficiency_group).margin(1e-15));
+}
+
+TEST_CASE("the previous reward form has no RF_dist and keeps the old worked total", "[reward]") {
+  // The same step as the worked example without RF_dist: 0.75 - 0.5 + 0.2 - 0.1 = 0.35.
+  reward_inputs in = following_example_a(8.5);
+  in.target_speed_mps = 40.0;
+  in.lane_change_started = true;
+  in.lane_change_legitimate = true;
+  in.time_since_last_lane_change_s = 10.0;
+  in.lane_centre_offset_m = 0.9375;
+  reward_weights w;
+  w.form = reward_form::previous;
+  w.safe_group_weight = 5.0;  // ignored: the previous form had no group weights
+  const reward_terms r = compute_reward(in, w);
+  CHECK(r.distance == 0.0);
+  CHECK(r.safe_distance == Approx(-0.5).margin(1e-12));
+  CHECK(r.total == Approx(0.35).margin(1e-12));
 }
 
 TEST_CASE("compute_reward rejects inputs outside the documented ranges", "[reward]") {

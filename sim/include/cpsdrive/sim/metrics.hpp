@@ -33,16 +33,28 @@ class running_stats {
   double max_ = -std::numeric_limits<double>::infinity();
 };
 
-// A normalised driving action: steer in [-1, 1] (+1 = full left), accel in [-1, 1] (-1 = full
-// brake, +1 = full throttle). Values outside are clamped by the metrics.
+// A normalised driving action, the three channels the paper's Eq. 16 compares: steer in [-1, 1]
+// (+1 = full left), throttle and brake in [0, 1]. Values outside are clamped by the metrics.
 struct driving_action {
   double steer = 0.0;
-  double accel = 0.0;
+  double throttle = 0.0;
+  double brake = 0.0;
+  double accel() const { return throttle - brake; }  // the combined pedal channel, [-1, 1]
 };
 
-// 1 - (|steer - steer_ref| + |accel - accel_ref|) / 4 on clamped actions: 1 = identical, 0 = opposite
-// extremes on both channels.
-double action_similarity(const driving_action& ego, const driving_action& reference);
+// How one step's actions are compared (docs: "Behaviour similarity").
+enum class similarity_form {
+  // Eq. 16: 1 - (|steer - steer_ref| / 2 + |throttle - throttle_ref| + |brake - brake_ref|) / 3, each
+  // channel scaled to [0, 1] by its range; 1 = identical, 0 = opposite extremes on all three.
+  paper_steer_throttle_brake,
+  // Before issue 10: 1 - (|steer - steer_ref| + |accel - accel_ref|) / 4 with accel = throttle - brake.
+  steer_accel,
+};
+
+// One step's similarity in [0, 1], on clamped actions. Throws std::invalid_argument on a non-finite
+// channel.
+double action_similarity(const driving_action& ego, const driving_action& reference,
+                         similarity_form form = similarity_form::paper_steer_throttle_brake);
 
 // What the metrics need from one step.
 struct metrics_step {
@@ -75,13 +87,15 @@ struct episode_summary {
 class episode_metrics {
  public:
   // Time headway gap / v is sampled only when v >= headway_min_speed_mps (it diverges near rest).
-  explicit episode_metrics(double headway_min_speed_mps = 0.5);
+  explicit episode_metrics(double headway_min_speed_mps = 0.5,
+                           similarity_form form = similarity_form::paper_steer_throttle_brake);
   void add_step(const metrics_step& s);
   void reset();
   episode_summary summary() const;
 
  private:
   double headway_min_speed_mps_;
+  similarity_form form_;
   bool collided_ = false;
   double total_reward_ = 0.0;
   double distance_m_ = 0.0;

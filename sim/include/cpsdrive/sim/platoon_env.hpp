@@ -1,9 +1,10 @@
 // cpsdrive::sim Gym-style platoon environment on top of the world (world.hpp): reset(seed) ->
 // observation, step(action) -> {observation, reward, terminated, truncated, info}, the DDQN's nine
-// discrete actions, the accelerator's 16-float observation, and a batch of environments.
+// discrete actions, the accelerator's 16-float observation (or the paper's 12 inputs), and a batch of
+// environments.
 // Part of sim/: knows nothing of CAN, firmware, the network or hls/. See docs/sim-env.md.
 //
-// Observation (16 floats, the order of the accelerator's input):
+// Observation (16 floats, the order of the accelerator's input; layout default_16):
 //   0..8  range beams (world::sense_ego_ranges: default_beam_angles -90 -60 -30 -10 0 10 30 60 90 deg,
 //         right to left, against the road edges and the other cars, with the episode's weather and
 //         sensor noise) / 200 m, in [0, 1]
@@ -14,6 +15,8 @@
 //   13    heading error (ego yaw - track heading, wrapped) / pi, [-1, 1], + = nose left of the road
 //   14    gap to the car ahead in the ego's lane (bumper to bumper) / 200 m, clamped to [0, 1]; 1 if none
 //   15    relative speed (car ahead - ego) / 20 m/s, clamped to [-1, 1]; 0 if none
+// Layout paper_12 (the paper's controller input: nine beams, speed, brake, gear): entries 0..11 as
+// above, bit for bit, and 12..15 held at 0, so the array type and the batch stay the same.
 #pragma once
 
 #include <array>
@@ -33,6 +36,14 @@ inline constexpr int env_action_count = 9;
 inline constexpr std::size_t observation_size = 16;
 inline constexpr std::size_t observation_beams = 9;
 using observation = std::array<float, observation_size>;
+
+// Which inputs the observation carries (see the table at the top).
+enum class observation_layout {
+  default_16,  // the accelerator's 16 inputs
+  paper_12,    // the paper's: nine beams, speed, brake, gear; entries 12..15 are 0
+};
+// 16 or 12: how many leading entries of the observation array are inputs.
+std::size_t observation_size_of(observation_layout layout) noexcept;
 
 // Normalisation constants of the observation.
 inline constexpr double obs_range_scale_m = 200.0;
@@ -59,6 +70,10 @@ struct env_config {
   reward_weights reward{};
   double lane_change_safe_gap_m = 10.0;  // a lane change is legitimate when the new lane's follower is
                                          // at least this far behind and the new lane's gap ahead is larger
+  observation_layout layout = observation_layout::default_16;
+  // R_delay of the paper's Eq. 7; < 0 (default) = the episode's actuation delay plus one control step
+  // (the command of step k acts from step k + 1 + delay).
+  double response_delay_s = -1.0;
 };
 
 struct step_info {
@@ -70,6 +85,11 @@ struct step_info {
   bool lane_change = false;
   int step = 0;
   double time_s = 0.0;
+  // Eq. 9 finite differences over the control step, as fed to the reward: the ego's, and the car
+  // ahead's (0 when none, or on the first step a new car is ahead).
+  double ego_accel_mps2 = 0.0;
+  double ahead_accel_mps2 = 0.0;
+  double response_delay_s = 0.0;  // R_delay used by Eq. 7
   reward_terms reward{};
 };
 
@@ -95,6 +115,8 @@ class platoon_env {
   const observation& current_observation() const { return obs_; }
   const world& sim_world() const { return world_; }
   const env_config& config() const { return config_; }
+  // Inputs in use: 16 (default_16) or 12 (paper_12); the rest of the array is 0.
+  std::size_t active_observation_size() const noexcept { return observation_size_of(config_.layout); }
   bool done() const { return done_; }
 
  private:
@@ -106,6 +128,10 @@ class platoon_env {
   observation obs_{};
   int prev_lane_ = 0;
   double since_lane_change_s_ = 0.0;
+  // Speeds of the previous step for Eq. 9's finite differences.
+  double prev_ego_speed_mps_ = 0.0;
+  int prev_ahead_car_ = -1;
+  double prev_ahead_speed_mps_ = 0.0;
   bool done_ = false;
 };
 
@@ -126,6 +152,10 @@ class platoon_env_batch {
 
   std::size_t size() const { return envs_.size(); }
   std::size_t threads() const;
+  // Every env has the same config, so the same layout: 16 or 12 (0 for an empty batch).
+  std::size_t active_observation_size() const noexcept {
+    return envs_.empty() ? 0 : envs_.front().active_observation_size();
+  }
   platoon_env& env(std::size_t i) { return envs_.at(i); }
   const platoon_env& env(std::size_t i) const { return envs_.at(i); }
 

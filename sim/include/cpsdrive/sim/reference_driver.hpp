@@ -64,7 +64,8 @@ class reference_driver {
   int lane_changes_ = 0;
 };
 
-// The metrics' normalised action of continuous controls: steer, throttle - brake.
+// The metrics' normalised action of continuous controls: steer in [-1, 1], throttle and brake in
+// [0, 1] (the channels of Eq. 16; driving_action::accel() gives throttle - brake).
 driving_action to_driving_action(const vehicle_controls& controls) noexcept;
 
 // The DDQN action (0..8, see action_to_controls) closest to continuous controls: steer > 0.125 is

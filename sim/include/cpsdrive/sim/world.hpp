@@ -18,13 +18,13 @@
 #include <string>
 #include <vector>
 
+#include "cpsdrive/base/splitmix64.hpp"
 #include "cpsdrive/sim/conditions.hpp"
 #include "cpsdrive/sim/curve_speed.hpp"
 #include "cpsdrive/sim/idm.hpp"
 #include "cpsdrive/sim/lateral_control.hpp"
 #include "cpsdrive/sim/leader_profile.hpp"
 #include "cpsdrive/sim/mobil.hpp"
-#include "cpsdrive/base/splitmix64.hpp"
 #include "cpsdrive/sim/sensors.hpp"
 #include "cpsdrive/sim/track.hpp"
 #include "cpsdrive/sim/vehicle.hpp"
@@ -113,6 +113,9 @@ struct lane_neighbor {
   bool present = false;
   double gap_m = 0.0;  // bumper to bumper, >= 0 (overlapping cars read 0)
   double speed_mps = 0.0;
+  // Which car: 1 = the platoon leader, 2 + i = traffic car i, -1 = none. Lets a caller tell a cut-in
+  // from the same car a step later (finite differences of its speed).
+  int car = -1;
 };
 
 // The MOBIL view of a neighbour (absent = infinite gap).
@@ -220,7 +223,7 @@ class world {
   double next_profile_mps_ = 0.0;
   std::vector<vehicle_box> boxes_;
   std::vector<car_slot> slots_;
-  std::vector<double> traffic_accel_;    // scratch, sized at reset
+  std::vector<double> traffic_accel_;          // scratch, sized at reset
   std::vector<base::splitmix64> traffic_rng_;  // per traffic car: its lane-change draws
   base::splitmix64 sensor_rng_{0};
   std::vector<vehicle_controls> command_queue_;  // ring of the last delay + 1 commands
