@@ -75,10 +75,12 @@ double paper_safe_distance_raw_m(const paper_safe_distance_inputs& in) {
   if (std::abs(d) < in.min_decel_difference_mps2) {
     d = d < 0.0 ? -in.min_decel_difference_mps2 : in.min_decel_difference_mps2;
   }
-  const double closing = in.anterior_speed_mps + b_ant * r - in.posterior_speed_mps;
+  // As printed, the bracket is >= 0 when the gap opens (or holds); only its square enters.
+  const double bracket_mps = in.anterior_speed_mps + b_ant * r - in.posterior_speed_mps;
+  const double first = in.closing_only && bracket_mps >= 0.0 ? 0.0 : bracket_mps * bracket_mps / (2.0 * d);
   const double delay_term = 0.5 * b_ant * r * r;
   const double sign = in.delay_sign == eq7_delay_sign::minus ? -1.0 : 1.0;
-  return closing * closing / (2.0 * d) + sign * delay_term;
+  return first + sign * delay_term;
 }
 
 double safe_distance_m(const safe_distance_inputs& in) {
@@ -148,12 +150,17 @@ reward_terms compute_reward(const reward_inputs& in, const reward_weights& w) {
   pd.response_delay_s = in.response_delay_s;
   pd.min_decel_difference_mps2 = w.min_decel_difference_mps2;
   pd.delay_sign = w.delay_sign;
+  pd.closing_only = w.eq7_closing_only;
   if (std::isfinite(in.gap_m)) {
     r.paper_safe_distance_m = w.paper_min_gap_m + std::max(0.0, paper_safe_distance_raw_m(pd));
   } else {
     r.paper_safe_distance_m = w.paper_min_gap_m;
   }
-  if (paper) r.distance = v1 * distance_term(r.paper_safe_distance_m, in.gap_m, w);
+  if (paper) {
+    double d = distance_term(r.paper_safe_distance_m, in.gap_m, w);
+    if (w.distance_needs_speed && d > 0.0) d *= std::min(1.0, in.ego_speed_mps / in.target_speed_mps);
+    r.distance = v1 * d;
+  }
 
   // Addition: RSS-style safe gap, penalty proportional to the fraction of d_safe that is missing.
   safe_distance_inputs sd;

@@ -237,9 +237,9 @@ TEST_CASE("the lane-centre term grows with the offset up to half a lane", "[rewa
 }
 
 TEST_CASE("the total is the sum of the terms (worked example of the docs)", "[reward]") {
-  // speed 1 - 10/40 = 0.75; Eq. 7 at equal speeds and no acceleration: 0, so p_dist = 2 m and
-  // RF_dist = 1 - 2/8.5 = 13/17; RSS d_safe 17 m with gap 8.5 m: -0.5; legitimate change: +0.2;
-  // offset 0.9375 m: -0.1. Total 0.35 + 13/17 = 1.1147059.
+  // speed 30/40 = 0.75; Eq. 7 at equal speeds and no acceleration: 0, so p_dist = 2 m and
+  // RF_dist = (1 - 2/8.5) * min(1, 30/40) = 13/17 * 3/4 = 39/68; RSS d_safe 17 m with gap 8.5 m:
+  // -0.5; legitimate change: +0.2; offset 0.9375 m: -0.1. Total 0.35 + 39/68 = 0.9235294.
   reward_inputs in = following_example_a(8.5);
   in.target_speed_mps = 40.0;
   in.lane_change_started = true;
@@ -249,16 +249,16 @@ TEST_CASE("the total is the sum of the terms (worked example of the docs)", "[re
   const reward_terms r = compute_reward(in);
   CHECK(r.speed == Approx(0.75).margin(1e-12));
   CHECK(r.paper_safe_distance_m == Approx(2.0).margin(1e-12));
-  CHECK(r.distance == Approx(13.0 / 17.0).margin(1e-12));
+  CHECK(r.distance == Approx(39.0 / 68.0).margin(1e-12));
   CHECK(r.safe_distance == Approx(-0.5).margin(1e-12));
   CHECK(r.legitimate_lane_change == Approx(0.2).margin(1e-12));
   CHECK(r.lane_centre == Approx(-0.1).margin(1e-12));
-  CHECK(r.total == Approx(0.35 + 13.0 / 17.0).margin(1e-12));
+  CHECK(r.total == Approx(0.35 + 39.0 / 68.0).margin(1e-12));
   CHECK(r.total == Approx(r.speed + r.distance + r.safe_distance + r.legitimate_lane_change +
                           r.illegitimate_lane_change + r.irrational_lane_change + r.crash + r.lane_centre)
                        .margin(1e-15));
-  // The groups of Eq. 20: safe = 13/17 - 0.5, speed 0.75, legitimate 0.2 - 0.1, efficiency 0.
-  CHECK(r.safe_group == Approx(13.0 / 17.0 - 0.5).margin(1e-12));
+  // The groups of Eq. 20: safe = 39/68 - 0.5, speed 0.75, legitimate 0.2 - 0.1, efficiency 0.
+  CHECK(r.safe_group == Approx(39.0 / 68.0 - 0.5).margin(1e-12));
   CHECK(r.speed_group == Approx(0.75).margin(1e-12));
   CHECK(r.legitimate_group == Approx(0.1).margin(1e-12));
   CHECK(r.efficiency_group == 0.0);

@@ -85,6 +85,26 @@ TEST_CASE("Eq. 7 grows with the square of the speed difference", "[reward][paper
   CHECK(paper_safe_distance_raw_m(eq7(30.0, 0.0, 35.0, 0.0, 0.02)) == Approx(12.5).margin(1e-12));
 }
 
+TEST_CASE("Eq. 7 as printed asks the same distance of an opening gap unless closing_only is set",
+          "[reward][paper][eq7]") {
+  // the car ahead at 35 m/s pulls away from the ego at 30: (35 + 0 - 30)^2 / 2 = 12.5 as printed
+  paper_safe_distance_inputs in = eq7(35.0, 0.0, 30.0, 0.0, 0.02);
+  CHECK(paper_safe_distance_raw_m(in) == Approx(12.5).margin(1e-12));
+  in.closing_only = true;
+  CHECK(paper_safe_distance_raw_m(in) == 0.0);
+  // the reward sets closing_only by default: p_dist = 2 + 0; as printed 2 + 12.5 = 14.5
+  reward_inputs r = cruising(30.0, 35.0);
+  r.leader_speed_mps = 35.0;
+  r.gap_m = 29.0;
+  CHECK(compute_reward(r).paper_safe_distance_m == Approx(2.0).margin(1e-12));
+  reward_weights w;
+  w.eq7_closing_only = false;
+  CHECK(compute_reward(r, w).paper_safe_distance_m == Approx(14.5).margin(1e-12));
+  // a closing gap is the same either way (example B)
+  CHECK(compute_reward(closing_example_b(29.0)).paper_safe_distance_m ==
+        compute_reward(closing_example_b(29.0), w).paper_safe_distance_m);
+}
+
 TEST_CASE("Eq. 7 with the front car braking harder and both sign readings", "[reward][paper][eq7]") {
   // example C: v_ant 25, a_ant -4, v_post 30, a_post -1, R 0.5: D = 4 - 1 = 3,
   // (25 + 4 * 0.5 - 30)^2 / 6 = 9 / 6 = 1.5; delay term 4 * 0.25 / 2 = 0.5
@@ -146,6 +166,26 @@ TEST_CASE("Eq. 10 ratio reading: the distance term is 1 - p_dist over the gap cl
   CHECK(compute_reward(closing_example_b(29.0), w).distance == Approx(1.4).margin(1e-12));
 }
 
+TEST_CASE("the distance term is credited only while driving unless switched off", "[reward][paper][eq10]") {
+  // example B at gap 29 m (1 - 14.5/29 = 0.5) with the ego at 17.5 of 35 m/s: 0.5 * 0.5 = 0.25
+  reward_inputs in = closing_example_b(29.0);
+  in.ego_speed_mps = 17.5;
+  in.leader_speed_mps = 12.5;  // the same 5 m/s closing speed, so p_dist stays 14.5 m
+  CHECK(compute_reward(in).paper_safe_distance_m == Approx(14.5).margin(1e-12));
+  CHECK(compute_reward(in).distance == Approx(0.25).margin(1e-12));
+  // standing still far behind a car: nothing to earn (Eq. 10 alone would give 1 - 2/500 = 0.996)
+  reward_inputs stopped = cruising(0.0, 35.0);
+  stopped.gap_m = 500.0;
+  CHECK(compute_reward(stopped).distance == 0.0);
+  reward_weights w;
+  w.distance_needs_speed = false;
+  CHECK(compute_reward(stopped, w).distance == Approx(0.996).margin(1e-12));
+  CHECK(compute_reward(in, w).distance == Approx(0.5).margin(1e-12));
+  // a deficit is never reduced by the gate: 1 - 14.5/5 clamps to -1 at any speed
+  in.gap_m = 5.0;
+  CHECK(compute_reward(in).distance == Approx(-1.0).margin(1e-12));
+}
+
 TEST_CASE("Eq. 10 difference reading is selectable and scaled per metre", "[reward][paper][eq10]") {
   reward_weights w;
   w.distance_form = distance_reading::difference;
@@ -171,7 +211,9 @@ TEST_CASE("sign conventions: speed and distance reward, the other paper terms pe
           in.lane_centre_offset_m = 0.5;
           const reward_terms r = compute_reward(in);
           CHECK(r.speed >= 0.0);  // between standstill and twice the limit
-          if (gap > r.paper_safe_distance_m) CHECK(r.distance > 0.0);
+          // beyond p_dist: positive while moving, 0 at standstill (distance_needs_speed)
+          if (gap > r.paper_safe_distance_m && v > 0.0) CHECK(r.distance > 0.0);
+          if (gap > r.paper_safe_distance_m && v == 0.0) CHECK(r.distance == 0.0);
           CHECK(r.legitimate_lane_change >= 0.0);
           CHECK(r.illegitimate_lane_change <= 0.0);
           CHECK(r.irrational_lane_change <= 0.0);

@@ -36,12 +36,17 @@ struct paper_safe_distance_inputs {
   // pole at equal decelerations, which is the common case (both cars cruising, a = 0).
   double min_decel_difference_mps2 = 1.0;
   eq7_delay_sign delay_sign = eq7_delay_sign::minus;
+  // Ours, off here (Eq. 7 as printed): drop the squared term when the gap opens (v_ant + |a_ant| R >=
+  // v_post). The square forgets the sign of the speed difference, so as printed a car pulling away
+  // asks for as much distance as one being closed on.
+  bool closing_only = false;
 };
 
 // Eq. 7 as written, before any clamping (it can be negative):
 //   p = (v_ant + |a_ant| R - v_post)^2 / (2 D) -+ |a_ant| R^2 / 2,
 //   D = |a_ant| - |a_post| if |D| >= min_decel_difference, else +-min_decel_difference with the sign
-//   of D (+ when D = 0: the side on which a distance is required).
+//   of D (+ when D = 0: the side on which a distance is required); the first term is 0 when
+//   closing_only is set and the gap opens.
 // Throws std::invalid_argument on negative / non-finite speeds, a negative delay or a floor <= 0.
 double paper_safe_distance_raw_m(const paper_safe_distance_inputs& in);
 
@@ -112,6 +117,11 @@ struct reward_weights {
   double paper_min_gap_m = 2.0;               // added to max(0, Eq. 7): the gap wanted at standstill
   double min_decel_difference_mps2 = 1.0;     // Eq. 7's denominator floor (see paper_safe_distance_inputs)
   eq7_delay_sign delay_sign = eq7_delay_sign::minus;
+  bool eq7_closing_only = true;  // ours (see paper_safe_distance_inputs::closing_only); false = as printed
+  // Ours: the positive part of RF_dist is scaled by min(1, v / v_limit), so that a distance is only
+  // credited while driving. Without it a car standing still far behind earns the full term every step
+  // (docs: "Scale and learnability"); false = Eq. 10 alone.
+  bool distance_needs_speed = true;
 
   double legitimate_lane_change_reward = 0.2;     // RF_legitimate: a safe, motivated lane change
   double illegitimate_lane_change_penalty = 1.0;  // RF_illegitimate: an unsafe or pointless lane change
@@ -152,7 +162,7 @@ struct reward_inputs {
 struct reward_terms {
   // The paper's six terms (Table 1).
   double speed = 0.0;                     // RF_speed, > 0 between standstill and twice the limit
-  double distance = 0.0;                  // RF_dist, in [-1, 1] x weights, > 0 beyond p_dist
+  double distance = 0.0;                  // RF_dist, in [-1, 1] x weights, > 0 beyond p_dist if moving
   double legitimate_lane_change = 0.0;    // RF_legitimate, >= 0
   double illegitimate_lane_change = 0.0;  // RF_illegitimate, <= 0
   double irrational_lane_change = 0.0;    // RF_irrational, <= 0
