@@ -28,7 +28,8 @@ cpsdrive_sim_part(vehicle SOURCES src/vehicle.cpp)
 # model, the wheel encoder and the IMU. docs/sim-sensors.md.
 cpsdrive_sim_part(sensors SOURCES src/sensors.cpp PUBLIC cpsdrive_sim_track cpsdrive_sim_vehicle)
 
-# Reward terms and evaluation metrics (reward.hpp, metrics.hpp): pure functions.
+# Reward terms (the paper's Table 1 and Eq. 20, reward.hpp) and evaluation metrics (metrics.hpp): pure
+# functions.
 # docs/sim-reward-metrics.md.
 cpsdrive_sim_part(reward SOURCES src/reward.cpp src/metrics.cpp)
 
@@ -44,8 +45,8 @@ cpsdrive_sim_part(conditions SOURCES src/conditions.cpp src/curve_speed.cpp
   PUBLIC cpsdrive_sim_track cpsdrive_sim_vehicle cpsdrive_sim_sensors)
 
 # Platoon world (world.hpp: ego, leader, IDM traffic, collisions) and the Gym-style environment
-# (platoon_env.hpp: discrete actions, 16-float observation, reward, batch on worker threads:
-# worker_pool). docs/sim-env.md.
+# (platoon_env.hpp: discrete actions, the 16-float observation or the paper's 12 inputs, reward, batch
+# on worker threads: worker_pool). docs/sim-env.md.
 cpsdrive_sim_part(env SOURCES src/world.cpp src/platoon_env.cpp src/worker_pool.cpp
   PUBLIC cpsdrive_sim_track cpsdrive_sim_vehicle cpsdrive_sim_sensors cpsdrive_sim_traffic cpsdrive_sim_reward
          cpsdrive_sim_conditions
