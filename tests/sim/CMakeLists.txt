@@ -12,7 +12,7 @@ cpsdrive_add_catch_test(sim_vehicle_tests LABEL sim
 
 # Unit tests of the reward terms and evaluation metrics (docs/sim-reward-metrics.md).
 cpsdrive_add_catch_test(sim_reward_tests LABEL sim
-  SOURCES test_reward.cpp test_metrics.cpp
+  SOURCES test_reward.cpp test_reward_paper.cpp test_metrics.cpp
   LIBS cpsdrive_sim_reward)
 
 # Unit tests of the traffic and reference-driver models (docs/sim-traffic.md).
@@ -29,7 +29,7 @@ cpsdrive_add_catch_test(sim_sensors_tests LABEL sim
 # threads, and the simulator's own trigonometry (sim/src/fast_trig.hpp, a private header: hence the
 # include directory).
 cpsdrive_add_catch_test(sim_env_tests LABEL sim
-  SOURCES test_env.cpp test_env_batch_threads.cpp test_fast_trig.cpp test_vehicle_pair.cpp
+  SOURCES test_env.cpp test_env_batch_threads.cpp test_env_reward.cpp test_fast_trig.cpp test_vehicle_pair.cpp
   LIBS cpsdrive_sim_env)
 target_include_directories(sim_env_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 
