@@ -27,3 +27,7 @@ cpsdrive_warnings(cpsdrive)
 # headers in include/cpsdrive/host/can, included as "cpsdrive/host/can/...").
 add_subdirectory(src/can)
 target_link_libraries(cpsdrive PRIVATE cpsdrive_host_can_bench)
+
+# RL trainer core (src/rl/CMakeLists.txt; headers in include/cpsdrive/host/rl): the q_backend interface,
+# the Eigen float back end, replay, the DQN trainer and CartPole-v1 (docs/rl-trainer.md).
+add_subdirectory(src/rl)

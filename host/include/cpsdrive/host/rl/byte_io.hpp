@@ -1,0 +1,110 @@
+// cpsdrive::host::rl little binary writer and checked reader for checkpoints: fixed-width values in the
+// machine's byte order (checkpoints are resumed on the machine that wrote them), a tag and format
+// version up front and an FNV-1a 64 checksum at the end, so a truncated or corrupted state is refused
+// with a message naming what is wrong, never half loaded. Header-only; the C++ library only.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+
+namespace cpsdrive::host::rl {
+
+inline std::uint64_t fnv1a64(std::string_view bytes) {
+  std::uint64_t h = 0xCBF29CE484222325ULL;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001B3ULL;
+  }
+  return h;
+}
+
+class byte_writer {
+ public:
+  // Starts a blob of kind `tag` (8 characters at most) and format `version`.
+  byte_writer(std::string_view tag, std::uint32_t version) {
+    char t[8] = {};
+    std::memcpy(t, tag.data(), tag.size() < 8 ? tag.size() : 8);
+    out_.append(t, 8);
+    put(version);
+  }
+  template <class T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    out_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  template <class T>
+  void put_array(const T* p, std::size_t n) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    put(static_cast<std::uint64_t>(n));
+    out_.append(reinterpret_cast<const char*>(p), n * sizeof(T));
+  }
+  // The blob with its checksum appended.
+  std::string finish() {
+    put(fnv1a64(out_));
+    return std::move(out_);
+  }
+
+ private:
+  std::string out_;
+};
+
+class byte_reader {
+ public:
+  // Checks the checksum, the tag and the version; throws std::runtime_error "<what>: <problem>".
+  byte_reader(std::string_view bytes, std::string_view tag, std::uint32_t version, std::string what)
+      : what_(std::move(what)) {
+    if (bytes.size() < 8 + sizeof(std::uint32_t) + sizeof(std::uint64_t)) fail("truncated (too short for a header)");
+    std::uint64_t sum = 0;
+    std::memcpy(&sum, bytes.data() + bytes.size() - sizeof sum, sizeof sum);
+    data_ = bytes.substr(0, bytes.size() - sizeof sum);
+    char t[8] = {};
+    std::memcpy(t, tag.data(), tag.size() < 8 ? tag.size() : 8);
+    if (std::memcmp(data_.data(), t, 8) != 0) fail("not a " + std::string(tag) + " state (wrong tag)");
+    if (fnv1a64(data_) != sum) fail("checksum mismatch (corrupt or truncated)");
+    pos_ = 8;
+    const auto v = get<std::uint32_t>("format version");
+    if (v != version) fail("format version " + std::to_string(v) + ", expected " + std::to_string(version));
+  }
+  template <class T>
+  T get(std::string_view field) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    T v;
+    need(sizeof v, field);
+    std::memcpy(&v, data_.data() + pos_, sizeof v);
+    pos_ += sizeof v;
+    return v;
+  }
+  // An array written by put_array whose length must be `n`.
+  template <class T>
+  void get_array(T* p, std::size_t n, std::string_view field) {
+    const auto len = get<std::uint64_t>(field);
+    if (len != n) {
+      fail(std::string(field) + " has " + std::to_string(len) + " values, expected " + std::to_string(n));
+    }
+    need(n * sizeof(T), field);
+    std::memcpy(p, data_.data() + pos_, n * sizeof(T));
+    pos_ += n * sizeof(T);
+  }
+  void expect(bool ok, const std::string& problem) const {
+    if (!ok) fail(problem);
+  }
+  void finish() const {
+    if (pos_ != data_.size()) fail(std::to_string(data_.size() - pos_) + " unexpected trailing bytes");
+  }
+
+ private:
+  void need(std::size_t n, std::string_view field) const {
+    if (data_.size() - pos_ < n) fail("truncated while reading " + std::string(field));
+  }
+  [[noreturn]] void fail(const std::string& problem) const { throw std::runtime_error(what_ + ": " + problem); }
+
+  std::string_view data_;
+  std::size_t pos_ = 0;
+  std::string what_;
+};
+
+}  // namespace cpsdrive::host::rl

@@ -1,0 +1,81 @@
+// cpsdrive::host::rl the DQN trainer: the loop of the paper's Algorithm 1 over a vector_env and a
+// q_backend. Per vector step: epsilon-greedy actions, one step of every env, the transitions (n-step
+// assembled) into the replay buffer; every train_frequency env steps after learning_starts,
+// gradient_steps minibatch updates (Double-DQN target, loss, optimizer step, PER priorities); the
+// target net updated every target_update_interval env (or gradient) steps. Every hyperparameter is in
+// trainer_config with its default (RL-Zoo's tuned DQN for CartPole-v1, with Double DQN on).
+// Depends on the rl headers and base/ only.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cpsdrive/host/rl/q_backend.hpp"
+#include "cpsdrive/host/rl/vector_env.hpp"
+
+namespace cpsdrive::host::rl {
+
+enum class target_clock : unsigned char {
+  env_steps,       // as SB3: the target is updated every target_update_interval environment steps
+  gradient_steps,  // every target_update_interval gradient steps (soft updates "every step")
+};
+
+struct trainer_config {
+  std::uint64_t total_timesteps = 100000;  // environment steps, summed over the envs
+  std::uint64_t learning_starts = 1000;    // env steps of uniform random actions before any training
+  std::uint64_t train_frequency = 256;     // env steps between training rounds
+  unsigned gradient_steps = 128;           // minibatch updates per training round
+  std::size_t batch_size = 64;
+  std::size_t buffer_size = 100000;
+  double gamma = 0.99;
+  unsigned n_step = 1;                     // n of the n-step return (1 = one-step TD)
+  std::uint64_t target_update_interval = 10;
+  target_clock target_update_clock = target_clock::env_steps;
+  double tau = 1.0;                        // 1 = hard copy; else target <- tau online + (1 - tau) target
+  double exploration_initial_eps = 1.0;
+  double exploration_final_eps = 0.04;
+  double exploration_fraction = 0.16;      // of total_timesteps over which epsilon falls linearly
+  bool prioritized = false;                // proportional prioritized replay
+  double per_alpha = 0.6;
+  double per_beta0 = 0.4;                  // annealed linearly to 1 over total_timesteps
+  train_options train{td_target::double_dqn, td_loss::huber, 2.3e-3f, 10.0f};  // lr 2.3e-3, clip 10
+  std::uint64_t seed = 0;                  // env, exploration and replay streams (the backend has its own)
+  std::uint64_t progress_interval = 10000; // env steps between progress reports (0 = none)
+  std::uint64_t eval_interval = 0;         // env steps between on_eval calls (0 = none)
+
+  std::string describe() const;  // "key=value" per line, for the run's log
+};
+
+struct train_progress {
+  std::uint64_t env_steps = 0;
+  std::uint64_t gradient_steps = 0;
+  std::uint64_t episodes = 0;
+  double epsilon = 0;
+  double recent_mean_return = 0;  // mean of the last (up to) 100 finished episodes
+  double steps_per_second = 0;    // env steps per wall-clock second, learning included
+  float td_loss = 0, q_mean = 0;  // of the last gradient step
+};
+
+struct trainer_hooks {
+  std::function<void(const train_progress&)> on_progress;
+  // Called every eval_interval env steps; returning true stops training early.
+  std::function<bool(const train_progress&)> on_eval;
+};
+
+// Runs the training loop to total_timesteps (or until on_eval asks to stop); returns the last progress.
+train_progress train_dqn(q_backend& backend, vector_env& env, const trainer_config& config,
+                         const trainer_hooks& hooks = {});
+
+struct eval_result {
+  double mean_return = 0, std_return = 0;
+  std::vector<double> returns;
+};
+
+// The first episode of every env of `env`, greedy (argmax Q, ties to the lowest action), env i from
+// seed seeds[i]: n_envs episodes, batched over the envs. std is the population standard deviation.
+eval_result evaluate_greedy(q_backend& backend, vector_env& env, const std::vector<std::uint64_t>& seeds);
+
+}  // namespace cpsdrive::host::rl

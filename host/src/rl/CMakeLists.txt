@@ -1,0 +1,17 @@
+# host RL trainer core (headers: host/include/cpsdrive/host/rl/, sources here; docs/rl-trainer.md): the
+# q_backend interface and its Eigen float back end, replay (uniform, prioritized, n-step), schedules,
+# the DQN trainer over a vector_env, and CartPole-v1, the environment that checks the trainer.
+set(cpsdrive_host_include ${PROJECT_SOURCE_DIR}/host/include)
+
+add_library(cpsdrive_host_rl STATIC float_backend.cpp sum_tree.cpp replay_buffer.cpp n_step.cpp cartpole.cpp
+  trainer.cpp)
+target_include_directories(cpsdrive_host_rl PUBLIC ${cpsdrive_host_include})
+target_link_libraries(cpsdrive_host_rl PUBLIC Eigen3::Eigen cpsdrive_base)
+# Eigen must never spread work over threads: the weights must not depend on a thread schedule.
+target_compile_definitions(cpsdrive_host_rl PUBLIC EIGEN_DONT_PARALLELIZE)
+cpsdrive_warnings(cpsdrive_host_rl)
+
+# `cpsdrive-rl-cartpole`: the CartPole-v1 check of the trainer over several seeds (docs/rl-trainer.md).
+add_executable(cpsdrive-rl-cartpole tools/rl_cartpole.cpp)
+target_link_libraries(cpsdrive-rl-cartpole PRIVATE cpsdrive_host_rl cpsdrive_base)
+cpsdrive_warnings(cpsdrive-rl-cartpole)

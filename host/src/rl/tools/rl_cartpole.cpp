@@ -1,0 +1,139 @@
+// cpsdrive-rl-cartpole: the trainer's algorithm check. Trains Double DQN on CartPole-v1 for each seed,
+// evaluates the greedy policy every --eval-interval env steps on 100 held-out episodes, and prints per
+// seed the first evaluation that reached the bar (mean >= 475), the final policy's evaluation and the
+// env steps per second (learning included). Exit 0 when every seed reached the bar.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cpsdrive/base/stdout_check.hpp"
+#include "cpsdrive/host/rl/cartpole.hpp"
+#include "cpsdrive/host/rl/float_backend.hpp"
+#include "cpsdrive/host/rl/trainer.hpp"
+
+namespace rl = cpsdrive::host::rl;
+
+namespace {
+
+struct options {
+  std::vector<std::uint64_t> seeds{0, 1, 2};
+  std::uint64_t total_timesteps = 100000;
+  std::uint64_t eval_interval = 5000;
+  unsigned eval_episodes = 100;
+  double bar = 475.0;
+  std::vector<unsigned> hidden{256, 256};
+  bool print_config = false;
+};
+
+std::vector<std::uint64_t> parse_list(const char* s) {
+  std::vector<std::uint64_t> v;
+  for (const char* p = s; *p != '\0';) {
+    char* end = nullptr;
+    v.push_back(std::strtoull(p, &end, 10));
+    if (end == p) throw std::invalid_argument(std::string("not a list of integers: '") + s + "'");
+    p = *end == ',' ? end + 1 : end;
+    if (*end != ',' && *end != '\0') throw std::invalid_argument(std::string("not a list of integers: '") + s + "'");
+  }
+  return v;
+}
+
+[[noreturn]] void usage(int code) {
+  std::fprintf(code == 0 ? stdout : stderr,
+               "usage: cpsdrive-rl-cartpole [--seeds 0,1,2] [--total-timesteps 100000] [--eval-interval 5000]\n"
+               "                            [--eval-episodes 100] [--hidden 256,256] [--print-config]\n");
+  std::exit(code);
+}
+
+}  // namespace
+
+rl::trainer_config cartpole_config(std::uint64_t seed, std::uint64_t total) {
+  rl::trainer_config c;  // the defaults are RL-Zoo's tuned CartPole-v1 DQN, with Double DQN
+  c.total_timesteps = total;
+  c.seed = seed;
+  c.progress_interval = 0;
+  return c;
+}
+
+int main(int argc, char** argv) {
+  options o;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> const char* {
+        if (i + 1 >= argc) throw std::invalid_argument(a + ": needs a value");
+        return argv[++i];
+      };
+      if (a == "--seeds") {
+        o.seeds = parse_list(value());
+      } else if (a == "--total-timesteps") {
+        o.total_timesteps = parse_list(value()).at(0);
+      } else if (a == "--eval-interval") {
+        o.eval_interval = parse_list(value()).at(0);
+      } else if (a == "--eval-episodes") {
+        o.eval_episodes = static_cast<unsigned>(parse_list(value()).at(0));
+      } else if (a == "--hidden") {
+        o.hidden.clear();
+        for (const auto h : parse_list(value())) o.hidden.push_back(static_cast<unsigned>(h));
+      } else if (a == "--print-config") {
+        o.print_config = true;
+      } else if (a == "--help" || a == "-h") {
+        usage(0);
+      } else {
+        throw std::invalid_argument("unknown option '" + a + "'");
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cpsdrive-rl-cartpole: %s\n", e.what());
+    usage(2);
+  }
+
+  std::printf("seed  first_eval_>=%.0f_at  eval_mean@first  final_eval_mean  final_eval_std  env_steps/s\n", o.bar);
+  int passed = 0;
+  for (const std::uint64_t seed : o.seeds) {
+    rl::float_backend_config bc;
+    bc.hidden = o.hidden;
+    bc.seed = 1000 + seed;
+    rl::float_backend backend(bc);
+    rl::cartpole_vector_env env(1);
+    rl::cartpole_vector_env eval_env(o.eval_episodes);
+    std::vector<std::uint64_t> eval_seeds(o.eval_episodes);
+    for (unsigned i = 0; i < o.eval_episodes; ++i) eval_seeds[i] = 1'000'000 + seed * 10'000 + i;  // held out
+    rl::trainer_config c = cartpole_config(seed, o.total_timesteps);
+    c.eval_interval = o.eval_interval;
+    if (o.print_config && seed == o.seeds.front()) std::printf("%s", c.describe().c_str());
+    std::uint64_t first_at = 0;
+    double first_mean = 0;
+    double eval_secs = 0;
+    rl::trainer_hooks hooks;
+    hooks.on_eval = [&](const rl::train_progress& p) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const rl::eval_result r = rl::evaluate_greedy(backend, eval_env, eval_seeds);
+      eval_secs += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "seed %llu step %llu: eval mean %.1f std %.1f, recent train return %.1f, eps %.3f\n",
+                   static_cast<unsigned long long>(seed), static_cast<unsigned long long>(p.env_steps),
+                   r.mean_return, r.std_return, p.recent_mean_return, p.epsilon);
+      if (first_at == 0 && r.mean_return >= o.bar) {
+        first_at = p.env_steps;
+        first_mean = r.mean_return;
+      }
+      return false;
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    const rl::train_progress p = rl::train_dqn(backend, env, c, hooks);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - eval_secs;
+    const rl::eval_result final_eval = rl::evaluate_greedy(backend, eval_env, eval_seeds);
+    if (first_at != 0) ++passed;
+    std::printf("%4llu  %19s  %15.1f  %15.1f  %14.1f  %11.0f\n", static_cast<unsigned long long>(seed),
+                first_at == 0 ? "never" : std::to_string(first_at).c_str(), first_mean, final_eval.mean_return,
+                final_eval.std_return, static_cast<double>(p.env_steps) / secs);
+    std::fflush(stdout);
+  }
+  std::printf("%d of %zu seeds reached a greedy eval mean >= %.0f within %llu env steps\n", passed, o.seeds.size(),
+              o.bar, static_cast<unsigned long long>(o.total_timesteps));
+  return cpsdrive::base::exit_code_after_stdout(passed == static_cast<int>(o.seeds.size()) ? 0 : 1,
+                                                "cpsdrive-rl-cartpole");
+}
