@@ -61,3 +61,4 @@ cpsdrive_add_expected_failure(scr_server_unknown_weather LABEL cli
 
 # The CLI as programs: --help, exit codes, messages, --json (tests/host/cli/).
 add_subdirectory(cli)
+add_subdirectory(rl)     # the RL trainer core and its CartPole-v1 check (label rl)

@@ -22,7 +22,8 @@ cartpole_state cartpole_dynamics(const cartpole_state& s, std::uint32_t action) 
   const double thetaacc = (C::gravity * sintheta - costheta * temp) /
                           (C::length * (4.0 / 3.0 - C::masspole * costheta * costheta / C::total_mass));
   const double xacc = temp - C::polemass_length * thetaacc * costheta / C::total_mass;
-  return {x + C::tau * x_dot, x_dot + C::tau * xacc, theta + C::tau * theta_dot, theta_dot + C::tau * thetaacc};
+  return {x + C::tau * x_dot, x_dot + C::tau * xacc, theta + C::tau * theta_dot,
+          theta_dot + C::tau * thetaacc};
 }
 
 bool cartpole_terminated(const cartpole_state& s) {

@@ -4,7 +4,9 @@
 
 namespace cpsdrive::host::rl {
 
-float_backend::float_backend(const float_backend_config& c) : learner_(c) { Eigen::setNbThreads(1); }
+float_backend::float_backend(const float_backend_config& c) : learner_(c) {
+  Eigen::setNbThreads(1);
+}
 
 void float_backend::q_values(const matrix_f& states, matrix_f& q) {
   constexpr base::arg_check require{"cpsdrive::host::rl float_backend::q_values"};

@@ -26,8 +26,8 @@ replay_buffer::replay_buffer(const replay_config& c) : c_(c), rng_(c.seed) {
   if (c.prioritized) tree_.emplace(c.capacity);
 }
 
-void replay_buffer::add(const float* state, std::uint32_t action, float reward, const float* next_state, bool done,
-                        float discount) {
+void replay_buffer::add(const float* state, std::uint32_t action, float reward, const float* next_state,
+                        bool done, float discount) {
   const auto col = static_cast<Eigen::Index>(next_);
   const auto n = static_cast<Eigen::Index>(c_.n_inputs);
   states_.col(col) = Eigen::Map<const vector_f>(state, n);
@@ -41,7 +41,8 @@ void replay_buffer::add(const float* state, std::uint32_t action, float reward, 
   size_ = std::min(size_ + 1, c_.capacity);
 }
 
-void replay_buffer::sample(std::size_t batch, double beta, transition_batch& out, std::vector<std::size_t>& indices) {
+void replay_buffer::sample(std::size_t batch, double beta, transition_batch& out,
+                           std::vector<std::size_t>& indices) {
   require(size_ > 0, "sample from an empty buffer");
   require(batch > 0, "batch must be > 0");
   indices.resize(batch);
@@ -84,7 +85,8 @@ void replay_buffer::sample(std::size_t batch, double beta, transition_batch& out
   out.weights /= static_cast<float>(w_max);
 }
 
-void replay_buffer::update_priorities(const std::vector<std::size_t>& indices, const std::vector<float>& td_errors) {
+void replay_buffer::update_priorities(const std::vector<std::size_t>& indices,
+                                      const std::vector<float>& td_errors) {
   if (!tree_) return;
   require(indices.size() == td_errors.size(), "update_priorities needs one TD error per index");
   for (std::size_t i = 0; i < indices.size(); ++i) {

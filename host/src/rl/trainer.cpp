@@ -53,17 +53,21 @@ std::string trainer_config::describe() const {
     << "\ntrain_frequency=" << train_frequency << "\ngradient_steps=" << gradient_steps
     << "\nbatch_size=" << batch_size << "\nbuffer_size=" << buffer_size << "\ngamma=" << gamma
     << "\nn_step=" << n_step << "\ntarget_update_interval=" << target_update_interval
-    << "\ntarget_update_clock=" << (target_update_clock == target_clock::env_steps ? "env_steps" : "gradient_steps")
-    << "\ntau=" << tau << "\nexploration_initial_eps=" << exploration_initial_eps
-    << "\nexploration_final_eps=" << exploration_final_eps << "\nexploration_fraction=" << exploration_fraction
-    << "\nprioritized=" << prioritized << "\nper_alpha=" << per_alpha << "\nper_beta0=" << per_beta0
+    << "\ntarget_update_clock="
+    << (target_update_clock == target_clock::env_steps ? "env_steps" : "gradient_steps") << "\ntau=" << tau
+    << "\nexploration_initial_eps=" << exploration_initial_eps
+    << "\nexploration_final_eps=" << exploration_final_eps
+    << "\nexploration_fraction=" << exploration_fraction << "\nprioritized=" << prioritized
+    << "\nper_alpha=" << per_alpha << "\nper_beta0=" << per_beta0
     << "\ntarget=" << (train.target == td_target::double_dqn ? "double_dqn" : "dqn")
-    << "\nloss=" << (train.loss == td_loss::huber ? "huber" : "mse") << "\nlearning_rate=" << train.learning_rate
-    << "\nmax_grad_norm=" << train.max_grad_norm << "\nseed=" << seed << "\n";
+    << "\nloss=" << (train.loss == td_loss::huber ? "huber" : "mse")
+    << "\nlearning_rate=" << train.learning_rate << "\nmax_grad_norm=" << train.max_grad_norm
+    << "\nseed=" << seed << "\n";
   return o.str();
 }
 
-train_progress train_dqn(q_backend& backend, vector_env& env, const trainer_config& c, const trainer_hooks& hooks) {
+train_progress train_dqn(q_backend& backend, vector_env& env, const trainer_config& c,
+                         const trainer_hooks& hooks) {
   check(c, backend, env);
   const std::size_t n_envs = env.n_envs();
   const unsigned n_obs = env.n_obs();
@@ -93,8 +97,9 @@ train_progress train_dqn(q_backend& backend, vector_env& env, const trainer_conf
   const auto t0 = std::chrono::steady_clock::now();
   auto refresh = [&] {
     p.epsilon = epsilon(p.env_steps);
-    p.recent_mean_return =
-        recent.empty() ? 0.0 : std::accumulate(recent.begin(), recent.end(), 0.0) / static_cast<double>(recent.size());
+    p.recent_mean_return = recent.empty() ? 0.0
+                                          : std::accumulate(recent.begin(), recent.end(), 0.0) /
+                                                static_cast<double>(recent.size());
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     p.steps_per_second = secs > 0 ? static_cast<double>(p.env_steps) / secs : 0.0;
   };
@@ -145,7 +150,8 @@ train_progress train_dqn(q_backend& backend, vector_env& env, const trainer_conf
         ++p.gradient_steps;
         p.td_loss = report.loss;
         p.q_mean = report.mean_q_taken;
-        if (c.target_update_clock == target_clock::gradient_steps && p.gradient_steps % c.target_update_interval == 0) {
+        if (c.target_update_clock == target_clock::gradient_steps &&
+            p.gradient_steps % c.target_update_interval == 0) {
           backend.update_target(static_cast<float>(c.tau));
         }
       }

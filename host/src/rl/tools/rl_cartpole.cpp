@@ -36,15 +36,17 @@ std::vector<std::uint64_t> parse_list(const char* s) {
     v.push_back(std::strtoull(p, &end, 10));
     if (end == p) throw std::invalid_argument(std::string("not a list of integers: '") + s + "'");
     p = *end == ',' ? end + 1 : end;
-    if (*end != ',' && *end != '\0') throw std::invalid_argument(std::string("not a list of integers: '") + s + "'");
+    if (*end != ',' && *end != '\0')
+      throw std::invalid_argument(std::string("not a list of integers: '") + s + "'");
   }
   return v;
 }
 
 [[noreturn]] void usage(int code) {
-  std::fprintf(code == 0 ? stdout : stderr,
-               "usage: cpsdrive-rl-cartpole [--seeds 0,1,2] [--total-timesteps 100000] [--eval-interval 5000]\n"
-               "                            [--eval-episodes 100] [--hidden 256,256] [--print-config]\n");
+  std::fprintf(
+      code == 0 ? stdout : stderr,
+      "usage: cpsdrive-rl-cartpole [--seeds 0,1,2] [--total-timesteps 100000] [--eval-interval 5000]\n"
+      "                            [--eval-episodes 100] [--hidden 256,256] [--print-config]\n");
   std::exit(code);
 }
 
@@ -91,7 +93,8 @@ int main(int argc, char** argv) {
     usage(2);
   }
 
-  std::printf("seed  first_eval_>=%.0f_at  eval_mean@first  final_eval_mean  final_eval_std  env_steps/s\n", o.bar);
+  std::printf("seed  first_eval_>=%.0f_at  eval_mean@first  final_eval_mean  final_eval_std  env_steps/s\n",
+              o.bar);
   int passed = 0;
   for (const std::uint64_t seed : o.seeds) {
     rl::float_backend_config bc;
@@ -113,7 +116,8 @@ int main(int argc, char** argv) {
       const auto t0 = std::chrono::steady_clock::now();
       const rl::eval_result r = rl::evaluate_greedy(backend, eval_env, eval_seeds);
       eval_secs += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::fprintf(stderr, "seed %llu step %llu: eval mean %.1f std %.1f, recent train return %.1f, eps %.3f\n",
+      std::fprintf(stderr,
+                   "seed %llu step %llu: eval mean %.1f std %.1f, recent train return %.1f, eps %.3f\n",
                    static_cast<unsigned long long>(seed), static_cast<unsigned long long>(p.env_steps),
                    r.mean_return, r.std_return, p.recent_mean_return, p.epsilon);
       if (first_at == 0 && r.mean_return >= o.bar) {
@@ -124,16 +128,17 @@ int main(int argc, char** argv) {
     };
     const auto t0 = std::chrono::steady_clock::now();
     const rl::train_progress p = rl::train_dqn(backend, env, c, hooks);
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - eval_secs;
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - eval_secs;
     const rl::eval_result final_eval = rl::evaluate_greedy(backend, eval_env, eval_seeds);
     if (first_at != 0) ++passed;
     std::printf("%4llu  %19s  %15.1f  %15.1f  %14.1f  %11.0f\n", static_cast<unsigned long long>(seed),
-                first_at == 0 ? "never" : std::to_string(first_at).c_str(), first_mean, final_eval.mean_return,
-                final_eval.std_return, static_cast<double>(p.env_steps) / secs);
+                first_at == 0 ? "never" : std::to_string(first_at).c_str(), first_mean,
+                final_eval.mean_return, final_eval.std_return, static_cast<double>(p.env_steps) / secs);
     std::fflush(stdout);
   }
-  std::printf("%d of %zu seeds reached a greedy eval mean >= %.0f within %llu env steps\n", passed, o.seeds.size(),
-              o.bar, static_cast<unsigned long long>(o.total_timesteps));
+  std::printf("%d of %zu seeds reached a greedy eval mean >= %.0f within %llu env steps\n", passed,
+              o.seeds.size(), o.bar, static_cast<unsigned long long>(o.total_timesteps));
   return cpsdrive::base::exit_code_after_stdout(passed == static_cast<int>(o.seeds.size()) ? 0 : 1,
                                                 "cpsdrive-rl-cartpole");
 }

@@ -57,7 +57,8 @@ class byte_reader {
   // Checks the checksum, the tag and the version; throws std::runtime_error "<what>: <problem>".
   byte_reader(std::string_view bytes, std::string_view tag, std::uint32_t version, std::string what)
       : what_(std::move(what)) {
-    if (bytes.size() < 8 + sizeof(std::uint32_t) + sizeof(std::uint64_t)) fail("truncated (too short for a header)");
+    if (bytes.size() < 8 + sizeof(std::uint32_t) + sizeof(std::uint64_t))
+      fail("truncated (too short for a header)");
     std::uint64_t sum = 0;
     std::memcpy(&sum, bytes.data() + bytes.size() - sizeof sum, sizeof sum);
     data_ = bytes.substr(0, bytes.size() - sizeof sum);
@@ -100,7 +101,9 @@ class byte_reader {
   void need(std::size_t n, std::string_view field) const {
     if (data_.size() - pos_ < n) fail("truncated while reading " + std::string(field));
   }
-  [[noreturn]] void fail(const std::string& problem) const { throw std::runtime_error(what_ + ": " + problem); }
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw std::runtime_error(what_ + ": " + problem);
+  }
 
   std::string_view data_;
   std::size_t pos_ = 0;

@@ -94,7 +94,8 @@ class ddqn_learner {
       per_grad_.array() *= b.weights.array();
     }
     d_out_.setZero(q.rows(), n);
-    for (Eigen::Index i = 0; i < n; ++i) d_out_(b.actions[static_cast<std::size_t>(i)], i) = per_grad_[i] * inv_n;
+    for (Eigen::Index i = 0; i < n; ++i)
+      d_out_(b.actions[static_cast<std::size_t>(i)], i) = per_grad_[i] * inv_n;
     online_.backward(b.states, ws_train_, d_out_, grad_);
     return per_loss_.sum() * inv_n;
   }
@@ -116,7 +117,8 @@ class ddqn_learner {
     rep.mean_abs_td = static_cast<float>(td_.cwiseAbs().mean());
     rep.mean_q_taken = static_cast<float>(q_taken_.mean());
     rep.td_errors.resize(n);
-    for (std::size_t i = 0; i < n; ++i) rep.td_errors[i] = static_cast<float>(td_[static_cast<Eigen::Index>(i)]);
+    for (std::size_t i = 0; i < n; ++i)
+      rep.td_errors[i] = static_cast<float>(td_[static_cast<Eigen::Index>(i)]);
   }
 
   // target <- tau online + (1 - tau) target (tau = 1: an exact copy).
@@ -157,7 +159,8 @@ class ddqn_learner {
     const auto kind = r.get<std::uint8_t>("optimizer kind");
     r.expect(kind == static_cast<std::uint8_t>(opt_.config().kind), "optimizer kind differs");
     const auto steps = r.get<std::uint64_t>("optimizer steps");
-    vector on(online_.params().size()), ta(on.size()), m(opt_.first_moment().size()), v(opt_.second_moment().size());
+    vector on(online_.params().size()), ta(on.size()), m(opt_.first_moment().size()),
+        v(opt_.second_moment().size());
     r.get_array(on.data(), static_cast<std::size_t>(on.size()), "online weights");
     r.get_array(ta.data(), static_cast<std::size_t>(ta.size()), "target weights");
     r.get_array(m.data(), static_cast<std::size_t>(m.size()), "optimizer first moment");

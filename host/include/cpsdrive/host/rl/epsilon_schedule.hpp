@@ -8,7 +8,8 @@ namespace cpsdrive::host::rl {
 
 class linear_schedule {
  public:
-  linear_schedule(double start, double end, std::uint64_t duration) : start_(start), end_(end), duration_(duration) {}
+  linear_schedule(double start, double end, std::uint64_t duration)
+      : start_(start), end_(end), duration_(duration) {}
   // duration = fraction * total steps (SB3's exploration_fraction), at least one step.
   static linear_schedule over_fraction(double start, double end, double fraction, std::uint64_t total_steps) {
     const auto d = static_cast<std::uint64_t>(fraction * static_cast<double>(total_steps));

@@ -55,7 +55,8 @@ class mlp {
     for (std::size_t l = 0; l < n_layers(); ++l) {
       const double bound = 1.0 / std::sqrt(static_cast<double>(dims_[l]));
       weight_map w = weights(l);
-      for (Eigen::Index k = 0; k < w.size(); ++k) w.data()[k] = static_cast<Scalar>(rng.next_uniform(-bound, bound));
+      for (Eigen::Index k = 0; k < w.size(); ++k)
+        w.data()[k] = static_cast<Scalar>(rng.next_uniform(-bound, bound));
       bias_map b = bias(l);
       for (Eigen::Index k = 0; k < b.size(); ++k) b[k] = static_cast<Scalar>(rng.next_uniform(-bound, bound));
     }
@@ -68,12 +69,16 @@ class mlp {
   vector& params() { return params_; }
   const vector& params() const { return params_; }
 
-  weight_map weights(std::size_t l) { return weight_map(params_.data() + w_offset_[l], dims_[l + 1], dims_[l]); }
+  weight_map weights(std::size_t l) {
+    return weight_map(params_.data() + w_offset_[l], dims_[l + 1], dims_[l]);
+  }
   const_weight_map weights(std::size_t l) const {
     return const_weight_map(params_.data() + w_offset_[l], dims_[l + 1], dims_[l]);
   }
   bias_map bias(std::size_t l) { return bias_map(params_.data() + b_offset_[l], dims_[l + 1]); }
-  const_bias_map bias(std::size_t l) const { return const_bias_map(params_.data() + b_offset_[l], dims_[l + 1]); }
+  const_bias_map bias(std::size_t l) const {
+    return const_bias_map(params_.data() + b_offset_[l], dims_[l + 1]);
+  }
 
   // Outputs (n_outputs x batch) for inputs x (n_inputs x batch); the result lives in ws.
   const matrix& forward(const matrix& x, workspace& ws) const {

@@ -77,9 +77,9 @@ struct train_options {
 };
 
 struct train_report {
-  float loss = 0;         // (weighted) mean loss of the batch, before the step
-  float mean_abs_td = 0;  // mean |Q(s, a) - y|
-  float mean_q_taken = 0;  // mean Q(s, a) of the taken actions, before the step
+  float loss = 0;                // (weighted) mean loss of the batch, before the step
+  float mean_abs_td = 0;         // mean |Q(s, a) - y|
+  float mean_q_taken = 0;        // mean Q(s, a) of the taken actions, before the step
   std::vector<float> td_errors;  // Q(s, a) - y per transition (for prioritized replay)
 };
 

@@ -21,9 +21,9 @@ struct replay_config {
   std::size_t capacity = 100000;
   unsigned n_inputs = 4;
   bool prioritized = false;
-  double alpha = 0.6;            // PER: how strongly priorities shape sampling (0 = uniform)
-  double priority_eps = 1e-6;    // PER: p = (|TD| + eps)^alpha, so no transition becomes unreachable
-  std::uint64_t seed = 0;        // the sampling stream
+  double alpha = 0.6;          // PER: how strongly priorities shape sampling (0 = uniform)
+  double priority_eps = 1e-6;  // PER: p = (|TD| + eps)^alpha, so no transition becomes unreachable
+  std::uint64_t seed = 0;      // the sampling stream
 };
 
 class replay_buffer {

@@ -31,20 +31,20 @@ struct trainer_config {
   std::size_t batch_size = 64;
   std::size_t buffer_size = 100000;
   double gamma = 0.99;
-  unsigned n_step = 1;                     // n of the n-step return (1 = one-step TD)
+  unsigned n_step = 1;  // n of the n-step return (1 = one-step TD)
   std::uint64_t target_update_interval = 10;
   target_clock target_update_clock = target_clock::env_steps;
-  double tau = 1.0;                        // 1 = hard copy; else target <- tau online + (1 - tau) target
+  double tau = 1.0;  // 1 = hard copy; else target <- tau online + (1 - tau) target
   double exploration_initial_eps = 1.0;
   double exploration_final_eps = 0.04;
-  double exploration_fraction = 0.16;      // of total_timesteps over which epsilon falls linearly
-  bool prioritized = false;                // proportional prioritized replay
+  double exploration_fraction = 0.16;  // of total_timesteps over which epsilon falls linearly
+  bool prioritized = false;            // proportional prioritized replay
   double per_alpha = 0.6;
-  double per_beta0 = 0.4;                  // annealed linearly to 1 over total_timesteps
+  double per_beta0 = 0.4;  // annealed linearly to 1 over total_timesteps
   train_options train{td_target::double_dqn, td_loss::huber, 2.3e-3f, 10.0f};  // lr 2.3e-3, clip 10
-  std::uint64_t seed = 0;                  // env, exploration and replay streams (the backend has its own)
-  std::uint64_t progress_interval = 10000; // env steps between progress reports (0 = none)
-  std::uint64_t eval_interval = 0;         // env steps between on_eval calls (0 = none)
+  std::uint64_t seed = 0;                   // env, exploration and replay streams (the backend has its own)
+  std::uint64_t progress_interval = 10000;  // env steps between progress reports (0 = none)
+  std::uint64_t eval_interval = 0;          // env steps between on_eval calls (0 = none)
 
   std::string describe() const;  // "key=value" per line, for the run's log
 };

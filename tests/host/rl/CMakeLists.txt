@@ -1,0 +1,6 @@
+# Tests of the RL trainer core (host/include/cpsdrive/host/rl, host/src/rl; label rl): CartPole-v1's
+# dynamics and rules, replay (ring, n-step, prioritized, sum tree), the float back end (targets,
+# gradients, optimizers, target updates, determinism, checkpoints) and a short learning run.
+cpsdrive_add_catch_test(rl_tests LABEL rl
+  SOURCES test_cartpole.cpp test_replay.cpp test_float_backend.cpp test_learning.cpp
+  LIBS cpsdrive_host_rl)
