@@ -1,5 +1,6 @@
-// ddqn_top.cpp - the accelerator's top function: interface pragmas and operation dispatch
-// only; the work is in the kernel headers. This file is what Vitis HLS synthesizes
+// ddqn_top.cpp - the accelerator's top function: interface pragmas and its one static network
+// state only; the dispatch is ddqn_execute (cpsdrive/hls/ddqn_execute.hpp), the work is in the
+// kernel headers. This file is what Vitis HLS synthesizes
 // (hls/vitis/run_hls.tcl) and what the synthesizability check compiles.
 #include "cpsdrive/hls/ddqn_top.hpp"
 
@@ -35,44 +36,7 @@ void ddqn_top(uint32_t op, uint32_t batch_size, ddqn_hyper_t lr, ddqn_hyper_t mo
   // The network state persists in the accelerator between calls (BRAM in hardware).
   static ddqn_core<top_config> core;
 
-  uint32_t status = DDQN_ST_OK;
-  switch (op) {
-    case DDQN_OP_INFER: {
-      top_config::q_t q[top_n_actions];
-      const uint32_t a = qnet_infer<top_config>(core.online, state[0], q);
-    CopyOut:
-      for (unsigned k = 0; k < top_n_actions; ++k) q_out[k] = q[k];
-      *action_out = a;
-      break;
-    }
-    case DDQN_OP_TRAIN: {
-      const ddqn_hyper<top_config> h{lr, momentum, gamma};
-      const ddqn_train_report<top_config> rep =
-          ddqn_train_step<top_config>(core, state, next_state, action, reward, done, batch_size, h);
-      status = rep.status;
-      *loss_out = rep.loss;
-      *used_out = rep.n_used;
-      break;
-    }
-    case DDQN_OP_SOFT_UPDATE:
-      ddqn_soft_update(core, phi);
-      break;
-    case DDQN_OP_LOAD_WEIGHTS:
-      status = load_weight_image<top_config>(core, weight_image, weight_words);
-      break;
-    case DDQN_OP_STORE_WEIGHTS:
-      if (weight_words != top_image_words) {
-        status = DDQN_ST_BAD_LENGTH;
-      } else {
-        (void)store_weight_image<top_config>(core.online_master, weight_image);
-      }
-      break;
-    case DDQN_OP_SYNC_TARGET:
-      ddqn_soft_update(core, top_config::hyper_t(0));
-      break;
-    default:
-      status = DDQN_ST_BAD_OP;
-      break;
-  }
-  *status_out = status;
+  const ddqn_call<top_config> call{op, batch_size, lr, momentum, gamma, phi};
+  *status_out = ddqn_execute<top_config>(core, call, state, next_state, action, reward, done, weight_image,
+                                         weight_words, q_out, action_out, loss_out, used_out);
 }

@@ -8,6 +8,7 @@
 
 #include <stdint.h>
 
+#include "cpsdrive/hls/ddqn_execute.hpp"
 #include "cpsdrive/hls/ddqn_train.hpp"
 #include "cpsdrive/hls/qnet_config.hpp"
 #include "cpsdrive/hls/weight_image.hpp"
