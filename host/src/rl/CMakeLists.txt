@@ -15,3 +15,8 @@ cpsdrive_warnings(cpsdrive_host_rl)
 add_executable(cpsdrive-rl-cartpole tools/rl_cartpole.cpp)
 target_link_libraries(cpsdrive-rl-cartpole PRIVATE cpsdrive_host_rl cpsdrive_base)
 cpsdrive_warnings(cpsdrive-rl-cartpole)
+
+# The fixed-point back end (header-only: fixed_backend.hpp, weight_image_io.hpp): the hls kernel in
+# C-simulation behind q_backend, trained through hls::ddqn_execute, the operations ddqn_top runs.
+add_library(cpsdrive_host_rl_fixed INTERFACE)
+target_link_libraries(cpsdrive_host_rl_fixed INTERFACE cpsdrive_host_rl cpsdrive_golden cpsdrive_hls)

@@ -4,3 +4,8 @@
 cpsdrive_add_catch_test(rl_tests LABEL rl
   SOURCES test_cartpole.cpp test_replay.cpp test_float_backend.cpp test_learning.cpp
   LIBS cpsdrive_host_rl)
+
+# The fixed-point back end (the hls kernel in C-simulation behind q_backend) and weight image files.
+cpsdrive_add_catch_test(rl_fixed_tests LABEL rl
+  SOURCES test_fixed_backend.cpp
+  LIBS cpsdrive_host_rl_fixed)

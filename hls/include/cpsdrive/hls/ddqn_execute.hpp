@@ -32,8 +32,8 @@ uint32_t ddqn_execute(ddqn_core<C>& core, const ddqn_call<C>& call,
                       const typename C::in_t next_state[C::max_batch][C::dims[0]],
                       const uint32_t action[C::max_batch], const typename C::reward_t reward[C::max_batch],
                       const uint8_t done[C::max_batch], int32_t weight_image[weight_image_words<C>()],
-                      uint32_t weight_words, typename C::q_t q_out[C::dims[C::n_layers]], uint32_t* action_out,
-                      typename C::loss_t* loss_out, uint32_t* used_out) {
+                      uint32_t weight_words, typename C::q_t q_out[C::dims[C::n_layers]],
+                      uint32_t* action_out, typename C::loss_t* loss_out, uint32_t* used_out) {
   constexpr unsigned n_actions = C::dims[C::n_layers];
   uint32_t status = DDQN_ST_OK;
   switch (call.op) {
