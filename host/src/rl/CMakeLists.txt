@@ -20,3 +20,11 @@ cpsdrive_warnings(cpsdrive-rl-cartpole)
 # C-simulation behind q_backend, trained through hls::ddqn_execute, the operations ddqn_top runs.
 add_library(cpsdrive_host_rl_fixed INTERFACE)
 target_link_libraries(cpsdrive_host_rl_fixed INTERFACE cpsdrive_host_rl cpsdrive_golden cpsdrive_hls)
+
+# `cpsdrive-rl-bench`: the trainer's whole update for both back ends (Google Benchmark), for the
+# side-by-side comparison with PyTorch (hls/bench/torch_ratios.py, docs/rl-trainer.md).
+if(CPSDRIVE_BUILD_BENCHMARKS)
+  add_executable(cpsdrive-rl-bench bench/bench_trainer_update.cpp)
+  target_link_libraries(cpsdrive-rl-bench PRIVATE cpsdrive_host_rl_fixed benchmark::benchmark)
+  cpsdrive_warnings(cpsdrive-rl-bench)
+endif()
