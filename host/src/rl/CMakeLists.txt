@@ -8,7 +8,10 @@ add_library(cpsdrive_host_rl STATIC float_backend.cpp sum_tree.cpp replay_buffer
 target_include_directories(cpsdrive_host_rl PUBLIC ${cpsdrive_host_include})
 target_link_libraries(cpsdrive_host_rl PUBLIC Eigen3::Eigen cpsdrive_base)
 # Eigen must never spread work over threads: the weights must not depend on a thread schedule.
-target_compile_definitions(cpsdrive_host_rl PUBLIC EIGEN_DONT_PARALLELIZE)
+# Its matrix products put their blocking buffers on the stack up to 1 MiB instead of the default 128 KiB
+# (256-wide layers need about 320 KiB), so a training step allocates no heap memory after warm-up
+# (tests/host/rl/test_no_alloc.cpp); the main thread's 8 MiB stack holds that easily.
+target_compile_definitions(cpsdrive_host_rl PUBLIC EIGEN_DONT_PARALLELIZE EIGEN_STACK_ALLOCATION_LIMIT=1048576)
 cpsdrive_warnings(cpsdrive_host_rl)
 
 # `cpsdrive-rl-cartpole`: the CartPole-v1 check of the trainer over several seeds (docs/rl-trainer.md).

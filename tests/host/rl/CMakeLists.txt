@@ -2,5 +2,9 @@
 # dynamics and rules, replay (ring, n-step, prioritized, sum tree), the float back end (targets,
 # gradients, optimizers, target updates, determinism, checkpoints) and a short learning run.
 cpsdrive_add_catch_test(rl_tests LABEL rl
-  SOURCES test_cartpole.cpp test_replay.cpp test_float_backend.cpp test_learning.cpp
+  SOURCES test_cartpole.cpp test_replay.cpp test_float_backend.cpp test_learning.cpp test_schedule.cpp
   LIBS cpsdrive_host_rl)
+
+# Its own program: this test arms Eigen's runtime malloc check, which must not change the other tests'
+# Eigen code.
+cpsdrive_add_catch_test(rl_no_alloc_tests LABEL rl SOURCES test_no_alloc.cpp LIBS cpsdrive_host_rl)
