@@ -40,6 +40,7 @@ void check(const trainer_config& c, const q_backend& b, const vector_env& env) {
   require(c.gamma >= 0 && c.gamma <= 1, "gamma", "in [0, 1]");
   require(c.n_step >= 1, "n_step", ">= 1");
   require(c.tau > 0 && c.tau <= 1, "tau", "in (0, 1]");
+  require(c.learning_rate_end_fraction >= 0, "learning_rate_end_fraction", ">= 0");
   require(c.exploration_fraction >= 0 && c.exploration_fraction <= 1, "exploration_fraction", "in [0, 1]");
   require(b.n_inputs() == env.n_obs(), "the backend's n_inputs must equal the env's n_obs");
   require(b.n_actions() == env.n_actions(), "the backend's n_actions must equal the env's n_actions");
@@ -81,6 +82,9 @@ train_progress train_dqn(q_backend& backend, vector_env& env, const trainer_conf
   const linear_schedule epsilon = linear_schedule::over_fraction(
       c.exploration_initial_eps, c.exploration_final_eps, c.exploration_fraction, c.total_timesteps);
   const linear_schedule beta(c.per_beta0, 1.0, c.total_timesteps);
+  const linear_schedule lr(c.train.learning_rate, c.train.learning_rate * c.learning_rate_end_fraction,
+                           c.total_timesteps);
+  train_options options = c.train;
 
   matrix_f obs, q;
   env.reset(env_seeds, obs);
@@ -143,9 +147,10 @@ train_progress train_dqn(q_backend& backend, vector_env& env, const trainer_conf
     // Learn: gradient_steps minibatch updates per train_frequency env steps after learning_starts.
     if (p.env_steps > c.learning_starts && buffer.size() >= c.batch_size) {
       const std::uint64_t rounds = crossings(before, p.env_steps, c.train_frequency);
+      options.learning_rate = static_cast<float>(lr(p.env_steps));
       for (std::uint64_t r = 0; r < rounds * c.gradient_steps; ++r) {
         buffer.sample(c.batch_size, beta(p.env_steps), batch, indices);
-        backend.train(batch, c.train, report);
+        backend.train(batch, options, report);
         buffer.update_priorities(indices, report.td_errors);
         ++p.gradient_steps;
         p.td_loss = report.loss;

@@ -27,6 +27,8 @@ struct options {
   double bar = 475.0;
   std::vector<unsigned> hidden{256, 256};
   bool print_config = false;
+  double lr_end_fraction = 1.0;
+  bool cleanrl = false;  // --preset cleanrl: CleanRL dqn.py's CartPole defaults, for the speed comparison
 };
 
 std::vector<std::uint64_t> parse_list(const char* s) {
@@ -43,22 +45,40 @@ std::vector<std::uint64_t> parse_list(const char* s) {
 }
 
 [[noreturn]] void usage(int code) {
-  std::fprintf(
-      code == 0 ? stdout : stderr,
-      "usage: cpsdrive-rl-cartpole [--seeds 0,1,2] [--total-timesteps 100000] [--eval-interval 5000]\n"
-      "                            [--eval-episodes 100] [--hidden 256,256] [--print-config]\n");
+  std::fprintf(code == 0 ? stdout : stderr,
+               "usage: cpsdrive-rl-cartpole [--preset rlzoo|cleanrl] [--seeds 0,1,2] [--total-timesteps "
+               "100000] [--eval-interval 5000]\n"
+               "                            [--eval-episodes 100] [--hidden 256,256] [--lr-end-fraction 1]\n"
+               "                            [--print-config]\n");
   std::exit(code);
 }
 
 }  // namespace
 
-rl::trainer_config cartpole_config(std::uint64_t seed, std::uint64_t total) {
+namespace {
+
+rl::trainer_config cartpole_config(std::uint64_t seed, std::uint64_t total, bool cleanrl) {
   rl::trainer_config c;  // the defaults are RL-Zoo's tuned CartPole-v1 DQN, with Double DQN
+  if (cleanrl) {
+    // CleanRL's dqn.py defaults: plain DQN, squared loss (its mse_loss is e^2, ours e^2 / 2: lr doubled
+    // to take the same steps), no clipping, one batch of 128 every 10 env steps.
+    c.learning_starts = 10000;
+    c.train_frequency = 10;
+    c.gradient_steps = 1;
+    c.batch_size = 128;
+    c.buffer_size = 10000;
+    c.target_update_interval = 500;
+    c.exploration_final_eps = 0.05;
+    c.exploration_fraction = 0.5;
+    c.train = rl::train_options{rl::td_target::dqn, rl::td_loss::mse, 2 * 2.5e-4f, 0.0f};
+  }
   c.total_timesteps = total;
   c.seed = seed;
   c.progress_interval = 0;
   return c;
 }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   options o;
@@ -80,6 +100,17 @@ int main(int argc, char** argv) {
       } else if (a == "--hidden") {
         o.hidden.clear();
         for (const auto h : parse_list(value())) o.hidden.push_back(static_cast<unsigned>(h));
+      } else if (a == "--preset") {
+        const std::string v = value();
+        if (v != "rlzoo" && v != "cleanrl")
+          throw std::invalid_argument("--preset: unknown value '" + v + "' (one of: rlzoo, cleanrl)");
+        o.cleanrl = v == "cleanrl";
+        if (o.cleanrl) {
+          o.hidden = {120, 84};
+          o.total_timesteps = 500000;
+        }
+      } else if (a == "--lr-end-fraction") {
+        o.lr_end_fraction = std::stod(value());
       } else if (a == "--print-config") {
         o.print_config = true;
       } else if (a == "--help" || a == "-h") {
@@ -105,8 +136,9 @@ int main(int argc, char** argv) {
     rl::cartpole_vector_env eval_env(o.eval_episodes);
     std::vector<std::uint64_t> eval_seeds(o.eval_episodes);
     for (unsigned i = 0; i < o.eval_episodes; ++i) eval_seeds[i] = 1'000'000 + seed * 10'000 + i;  // held out
-    rl::trainer_config c = cartpole_config(seed, o.total_timesteps);
+    rl::trainer_config c = cartpole_config(seed, o.total_timesteps, o.cleanrl);
     c.eval_interval = o.eval_interval;
+    c.learning_rate_end_fraction = o.lr_end_fraction;
     if (o.print_config && seed == o.seeds.front()) std::printf("%s", c.describe().c_str());
     std::uint64_t first_at = 0;
     double first_mean = 0;

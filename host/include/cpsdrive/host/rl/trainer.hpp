@@ -42,6 +42,8 @@ struct trainer_config {
   double per_alpha = 0.6;
   double per_beta0 = 0.4;  // annealed linearly to 1 over total_timesteps
   train_options train{td_target::double_dqn, td_loss::huber, 2.3e-3f, 10.0f};  // lr 2.3e-3, clip 10
+  // lr falls linearly to this fraction of train.learning_rate over total_timesteps (1 = constant, as RL-Zoo).
+  double learning_rate_end_fraction = 1.0;
   std::uint64_t seed = 0;                   // env, exploration and replay streams (the backend has its own)
   std::uint64_t progress_interval = 10000;  // env steps between progress reports (0 = none)
   std::uint64_t eval_interval = 0;          // env steps between on_eval calls (0 = none)
