@@ -1,7 +1,8 @@
 // cpsdrive-rl-cartpole: the trainer's algorithm check. Trains Double DQN on CartPole-v1 for each seed,
 // evaluates the greedy policy every --eval-interval env steps on 100 held-out episodes, and prints per
-// seed the first evaluation that reached the bar (mean >= 475), the final policy's evaluation and the
-// env steps per second (learning included). Exit 0 when every seed reached the bar.
+// seed the first evaluation that reached the bar (mean >= 475), that checkpoint's return on 100 further
+// episodes that took no part in choosing it, the final policy's evaluation and the env steps per second
+// (learning included, evaluation excluded). Exit 0 when every seed reached the bar.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -124,8 +125,10 @@ int main(int argc, char** argv) {
     usage(2);
   }
 
-  std::printf("seed  first_eval_>=%.0f_at  eval_mean@first  final_eval_mean  final_eval_std  env_steps/s\n",
-              o.bar);
+  std::printf(
+      "seed  first_eval_>=%.0f_at  eval_mean@first  its_test_mean  its_test_std  final_eval_mean  "
+      "final_eval_std  env_steps/s\n",
+      o.bar);
   int passed = 0;
   for (const std::uint64_t seed : o.seeds) {
     rl::float_backend_config bc;
@@ -135,12 +138,17 @@ int main(int argc, char** argv) {
     rl::cartpole_vector_env env(1);
     rl::cartpole_vector_env eval_env(o.eval_episodes);
     std::vector<std::uint64_t> eval_seeds(o.eval_episodes);
-    for (unsigned i = 0; i < o.eval_episodes; ++i) eval_seeds[i] = 1'000'000 + seed * 10'000 + i;  // held out
+    std::vector<std::uint64_t> test_seeds(o.eval_episodes);
+    for (unsigned i = 0; i < o.eval_episodes; ++i) {
+      eval_seeds[i] = 1'000'000 + seed * 10'000 + i;  // held out from training: the periodic evaluations
+      test_seeds[i] = 2'000'000 + seed * 10'000 + i;  // used once, on the checkpoint the evaluations chose
+    }
     rl::trainer_config c = cartpole_config(seed, o.total_timesteps, o.cleanrl);
     c.eval_interval = o.eval_interval;
     c.learning_rate_end_fraction = o.lr_end_fraction;
     if (o.print_config && seed == o.seeds.front()) std::printf("%s", c.describe().c_str());
     std::uint64_t first_at = 0;
+    std::string first_state;  // the back end's state at the first evaluation at the bar
     double first_mean = 0;
     double eval_secs = 0;
     rl::trainer_hooks hooks;
@@ -155,6 +163,7 @@ int main(int argc, char** argv) {
       if (first_at == 0 && r.mean_return >= o.bar) {
         first_at = p.env_steps;
         first_mean = r.mean_return;
+        first_state = backend.serialize();
       }
       return false;
     };
@@ -163,9 +172,19 @@ int main(int argc, char** argv) {
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - eval_secs;
     const rl::eval_result final_eval = rl::evaluate_greedy(backend, eval_env, eval_seeds);
-    if (first_at != 0) ++passed;
-    std::printf("%4llu  %19s  %15.1f  %15.1f  %14.1f  %11.0f\n", static_cast<unsigned long long>(seed),
-                first_at == 0 ? "never" : std::to_string(first_at).c_str(), first_mean,
+    double test_mean = 0, test_std = 0;
+    if (first_at != 0) {
+      ++passed;
+      // The chosen checkpoint on episodes that played no part in choosing it (no selection bias).
+      rl::float_backend chosen(bc);
+      chosen.deserialize(first_state);
+      const rl::eval_result t = rl::evaluate_greedy(chosen, eval_env, test_seeds);
+      test_mean = t.mean_return;
+      test_std = t.std_return;
+    }
+    std::printf("%4llu  %19s  %15.1f  %13.1f  %12.1f  %15.1f  %14.1f  %11.0f\n",
+                static_cast<unsigned long long>(seed),
+                first_at == 0 ? "never" : std::to_string(first_at).c_str(), first_mean, test_mean, test_std,
                 final_eval.mean_return, final_eval.std_return, static_cast<double>(p.env_steps) / secs);
     std::fflush(stdout);
   }
