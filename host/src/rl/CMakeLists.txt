@@ -31,3 +31,8 @@ if(CPSDRIVE_BUILD_BENCHMARKS)
   target_link_libraries(cpsdrive-rl-bench PRIVATE cpsdrive_host_rl_fixed benchmark::benchmark)
   cpsdrive_warnings(cpsdrive-rl-bench)
 endif()
+
+# The driving task as the trainer's vector_env (platoon_vector_env.hpp): joins sim/ and the trainer.
+add_library(cpsdrive_host_rl_platoon STATIC platoon_vector_env.cpp)
+target_link_libraries(cpsdrive_host_rl_platoon PUBLIC cpsdrive_host_rl cpsdrive_sim_env)
+cpsdrive_warnings(cpsdrive_host_rl_platoon)

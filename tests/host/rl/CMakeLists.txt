@@ -13,3 +13,6 @@ cpsdrive_add_catch_test(rl_fixed_tests LABEL rl
 # Its own program: this test arms Eigen's runtime malloc check, which must not change the other tests'
 # Eigen code.
 cpsdrive_add_catch_test(rl_no_alloc_tests LABEL rl SOURCES test_no_alloc.cpp LIBS cpsdrive_host_rl)
+
+# The driving task as the trainer's vector_env.
+cpsdrive_add_catch_test(rl_platoon_tests LABEL rl SOURCES test_platoon_vector_env.cpp LIBS cpsdrive_host_rl_platoon)

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <vector>
 
 namespace cpsdrive::host::rl {
 
@@ -89,6 +90,18 @@ class byte_reader {
     need(n * sizeof(T), field);
     std::memcpy(p, data_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
+  }
+  // An array written by put_array of any length up to max_n.
+  template <class T>
+  std::vector<T> get_vector(std::size_t max_n, std::string_view field) {
+    const auto len = get<std::uint64_t>(field);
+    if (len > max_n)
+      fail(std::string(field) + " has " + std::to_string(len) + " values, at most " + std::to_string(max_n));
+    std::vector<T> v(static_cast<std::size_t>(len));
+    need(v.size() * sizeof(T), field);
+    if (!v.empty()) std::memcpy(v.data(), data_.data() + pos_, v.size() * sizeof(T));
+    pos_ += v.size() * sizeof(T);
+    return v;
   }
   void expect(bool ok, const std::string& problem) const {
     if (!ok) fail(problem);
