@@ -18,9 +18,9 @@ cpsdrive_warnings(cpsdrive_host_cli_args)
 # The `cpsdrive` executable: main.cpp dispatches to the subcommands, one file each
 # (cli/cmd_<name>.cpp registers itself), so a new subcommand is a new file.
 file(GLOB cpsdrive_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_*.cpp)
-add_executable(cpsdrive cli/main.cpp ${cpsdrive_cli_commands})
+add_executable(cpsdrive cli/main.cpp cli/rl_options.cpp ${cpsdrive_cli_commands})
 target_link_libraries(cpsdrive PRIVATE cpsdrive_host_cli_args cpsdrive_host_scr cpsdrive_host_can cpsdrive_sim_render
-  cpsdrive_sim_driver cpsdrive_fw_messages cpsdrive_fw_e2e cpsdrive_base)
+  cpsdrive_sim_driver cpsdrive_fw_messages cpsdrive_fw_e2e cpsdrive_base cpsdrive_host_rl_fixed cpsdrive_host_rl_platoon)
 cpsdrive_warnings(cpsdrive)
 
 # CAN: frames, candump -L logs, the bus interface and its back ends, the bench (src/can/CMakeLists.txt;

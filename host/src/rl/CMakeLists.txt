@@ -21,8 +21,10 @@ cpsdrive_warnings(cpsdrive-rl-cartpole)
 
 # The fixed-point back end (header-only: fixed_backend.hpp, weight_image_io.hpp): the hls kernel in
 # C-simulation behind q_backend, trained through hls::ddqn_execute, the operations ddqn_top runs.
-add_library(cpsdrive_host_rl_fixed INTERFACE)
-target_link_libraries(cpsdrive_host_rl_fixed INTERFACE cpsdrive_host_rl cpsdrive_golden cpsdrive_hls)
+# kernel_networks.cpp: the accelerator's two networks (16 or 12 inputs) as either back end, by name.
+add_library(cpsdrive_host_rl_fixed STATIC kernel_networks.cpp)
+target_link_libraries(cpsdrive_host_rl_fixed PUBLIC cpsdrive_host_rl cpsdrive_golden cpsdrive_hls)
+cpsdrive_warnings(cpsdrive_host_rl_fixed)
 
 # `cpsdrive-rl-bench`: the trainer's whole update for both back ends (Google Benchmark), for the
 # side-by-side comparison with PyTorch (hls/bench/torch_ratios.py, docs/rl-trainer.md).

@@ -49,6 +49,13 @@ struct qnet_default_config {
   static constexpr bool huber_loss = true;
 };
 
+// The paper's controller input (its "nine range beams, speed, brake and gear"): the default network
+// with 12 inputs, the first twelve features of the default observation. Same widths and sizes
+// otherwise, so one accelerator design serves both (only the first layer's width differs).
+struct qnet_paper12_config : qnet_default_config {
+  static constexpr unsigned dims[n_layers + 1] = {12, 32, 32, 9};
+};
+
 // pick_type<B, T, F>::type is T when B holds, else F (the kernel avoids <type_traits>).
 template <bool B, class T, class F>
 struct pick_type {

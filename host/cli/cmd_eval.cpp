@@ -1,0 +1,235 @@
+// `cpsdrive eval`: a DDQN policy (a weight image, or an untrained network) driven greedily over N
+// episodes per weather, measured by the paper's metrics beside the reference driver on the same seeds
+// (sim/ evaluate_policy; docs/training.md).
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "cli/command.hpp"
+#include "cli/json_output.hpp"
+#include "cli/progress.hpp"
+#include "cli/rl_options.hpp"
+#include "cpsdrive/base/atomic_file.hpp"
+#include "cpsdrive/host/rl/kernel_networks.hpp"
+#include "cpsdrive/sim/evaluation.hpp"
+#include "cpsdrive/sim/metrics.hpp"
+
+namespace cpsdrive::cli {
+namespace {
+
+struct eval_options {
+  std::string weights;
+  std::uint64_t untrained_seed = 0;
+  bool untrained = false;
+  std::string backend = "float";
+  int episodes = 100;
+  std::string weathers = "clear,rain,fog";
+  std::uint64_t seed_base = 1'000'000;  // far from the training seeds (0, 1, 2, ... per env stream)
+  driving_task_options task;
+  bool no_reference = false;
+  std::string csv;
+  bool quiet = false;
+  bool json = false;
+};
+
+// The keys of one metrics object in --json (the names, units in the names).
+nlohmann::json metrics_json(const sim::aggregate_summary& a) {
+  return {{"episodes", a.episodes},
+          {"collision_rate", a.collision_rate},
+          {"behaviour_similarity", a.behaviour_similarity.mean},
+          {"distance_m", a.distance_m.mean},
+          {"speed_std", a.speed_std_mps.mean},
+          {"total_reward", a.total_reward.mean},
+          {"timesteps", a.timesteps.mean},
+          {"mean_speed_mps", a.mean_speed_mps.mean},
+          {"mean_time_headway_s", a.mean_time_headway_s.mean},
+          {"mean_lane_centre_error_m", a.mean_lane_centre_error_m.mean}};
+}
+
+struct policy_results {
+  std::vector<sim::aggregate_summary> per_weather;
+  sim::aggregate_summary all;
+  std::vector<sim::evaluated_episode> episodes;
+};
+
+template <class Policy>
+policy_results evaluate(const eval_options& o, const std::vector<sim::weather>& skies, const Policy& policy,
+                        const std::string& who) {
+  policy_results out;
+  sim::episode_aggregate all;
+  progress_line progress("eval (" + who + "):", "episodes");
+  const auto total = static_cast<std::int64_t>(skies.size()) * o.episodes;
+  std::int64_t done = 0;
+  for (const sim::weather sky : skies) {
+    sim::platoon_env env(o.task.env_config(sky));
+    std::vector<std::uint64_t> seeds;
+    for (int k = 0; k < o.episodes; ++k) seeds.push_back(o.seed_base + static_cast<std::uint64_t>(k));
+    const sim::evaluation_result r = sim::evaluate_policy(env, policy, sim::reference_driver_params{}, seeds,
+                                                          [&](std::size_t, std::size_t) {
+                                                            if (!o.quiet) progress.update(++done, total);
+                                                          });
+    out.per_weather.push_back(r.aggregate);
+    for (const sim::evaluated_episode& e : r.episodes) {
+      all.add_episode(e.summary);
+      out.episodes.push_back(e);
+    }
+  }
+  out.all = all.summary();
+  return out;
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+void print_table(const std::vector<sim::weather>& skies, const policy_results& agent,
+                 const policy_results* ref) {
+  struct row {
+    const char* name;
+    double sim::aggregate_summary::*plain = nullptr;
+    sim::stat_summary sim::aggregate_summary::*stat = nullptr;
+    int digits;
+  };
+  const std::vector<row> rows{
+      {"collision rate", &sim::aggregate_summary::collision_rate, nullptr, 3},
+      {"behaviour similarity", nullptr, &sim::aggregate_summary::behaviour_similarity, 3},
+      {"distance (m)", nullptr, &sim::aggregate_summary::distance_m, 0},
+      {"mean speed (m/s)", nullptr, &sim::aggregate_summary::mean_speed_mps, 2},
+      {"speed std (m/s)", nullptr, &sim::aggregate_summary::speed_std_mps, 3},
+      {"total reward", nullptr, &sim::aggregate_summary::total_reward, 1},
+      {"timesteps", nullptr, &sim::aggregate_summary::timesteps, 0}};
+  const auto value = [](const sim::aggregate_summary& a, const row& r) {
+    return r.plain ? a.*(r.plain) : (a.*(r.stat)).mean;
+  };
+  std::cout << std::left << std::setw(22) << "metric";
+  for (const sim::weather w : skies) {
+    const std::string n(sim::weather_name(w));
+    std::cout << std::right << std::setw(11) << n + " DDQN" << (ref ? std::setw(10) : std::setw(0))
+              << (ref ? n + " ref" : "");
+  }
+  std::cout << std::right << std::setw(11) << "all DDQN" << (ref ? std::setw(10) : std::setw(0))
+            << (ref ? "all ref" : "") << "\n";
+  for (const row& r : rows) {
+    std::cout << std::left << std::setw(22) << r.name << std::right;
+    for (std::size_t k = 0; k < skies.size(); ++k) {
+      std::cout << std::setw(11) << fixed(value(agent.per_weather[k], r), r.digits);
+      if (ref) std::cout << std::setw(10) << fixed(value(ref->per_weather[k], r), r.digits);
+    }
+    std::cout << std::setw(11) << fixed(value(agent.all, r), r.digits);
+    if (ref) std::cout << std::setw(10) << fixed(value(ref->all, r), r.digits);
+    std::cout << "\n";
+  }
+  std::cout << "episodes per weather: " << agent.per_weather.front().episodes << std::endl;
+}
+
+std::string episodes_csv(const policy_results& agent, const policy_results* ref) {
+  std::ostringstream s;
+  s << "policy,seed,conditions,collided,timesteps,total_reward,distance_m,mean_speed_mps,speed_std_mps,"
+       "behaviour_similarity\n";
+  s << std::setprecision(9);
+  const auto rows = [&](const policy_results& p, const char* who) {
+    for (const sim::evaluated_episode& e : p.episodes) {
+      const sim::episode_summary& m = e.summary;
+      s << who << "," << e.seed << ",\"" << e.conditions << "\"," << (m.collided ? 1 : 0) << ","
+        << m.timesteps << "," << m.total_reward << "," << m.distance_m << "," << m.mean_speed_mps << ","
+        << m.speed_std_mps << "," << m.behaviour_similarity << "\n";
+    }
+  };
+  rows(agent, "ddqn");
+  if (ref) rows(*ref, "reference");
+  return s.str();
+}
+
+int run_eval(const eval_options& o) {
+  if (o.weights.empty() == !o.untrained)
+    throw usage_error("give exactly one of --weights FILE and --untrained");
+  const std::vector<sim::weather> skies = parse_weather_list(o.weathers);
+  rl::network_options net;
+  net.network = parse_network(o.task.network);
+  net.backend = parse_backend(o.backend);
+  net.seed = o.untrained_seed;
+  std::unique_ptr<rl::q_backend> backend =
+      o.untrained ? rl::make_network(net)
+                  : rl::network_from_image(net, rl::read_network_image(net.network, o.weights),
+                                           "weight image '" + o.weights + "'");
+  rl::greedy_policy greedy(*backend);
+  const sim::discrete_policy policy = [&](const sim::observation& obs) {
+    return static_cast<int>(greedy.act(obs.data()));
+  };
+
+  const auto started = std::chrono::steady_clock::now();
+  const policy_results agent = evaluate(o, skies, policy, "DDQN");
+  std::unique_ptr<policy_results> ref;
+  if (!o.no_reference) {
+    // The reference driver as the driver: its own instance, reset at every episode's first step.
+    sim::reference_driver driver{};
+    const sim::controls_policy reference = [&](const sim::platoon_env& e) {
+      if (e.sim_world().state().step == 0) driver.reset(e.sim_world());
+      return driver.act(e.sim_world());
+    };
+    ref = std::make_unique<policy_results>(evaluate(o, skies, reference, "reference"));
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (!o.csv.empty()) base::write_file_atomically(o.csv, episodes_csv(agent, ref.get()), "eval --csv");
+
+  if (o.json) {
+    nlohmann::json doc = metrics_json(agent.all);
+    doc["command"] = "eval";
+    doc["weights"] = o.untrained ? "untrained:" + std::to_string(o.untrained_seed) : o.weights;
+    doc["network"] = o.task.network;
+    doc["backend"] = o.backend;
+    doc["seed_base"] = o.seed_base;
+    doc["wall_seconds"] = wall_s;
+    for (std::size_t k = 0; k < skies.size(); ++k)
+      doc[std::string(sim::weather_name(skies[k]))] = metrics_json(agent.per_weather[k]);
+    if (ref) {
+      nlohmann::json r = metrics_json(ref->all);
+      for (std::size_t k = 0; k < skies.size(); ++k)
+        r[std::string(sim::weather_name(skies[k]))] = metrics_json(ref->per_weather[k]);
+      doc["reference"] = r;
+    }
+    print_json(doc);
+  } else {
+    print_table(skies, agent, ref.get());
+  }
+  return exit_ok;
+}
+
+command_runner setup_eval(CLI::App& app) {
+  auto o = std::make_shared<eval_options>();
+  option_set opts(app);
+  opts.footer(
+      "Drives the policy greedily (argmax Q) for N episodes per weather on seeds SEED_BASE, SEED_BASE+1, "
+      "...\n"
+      "and the reference driver on the same seeds; prints the paper's metrics side by side.\n"
+      "See docs/training.md.");
+  opts.text("--weights", o->weights, "FILE",
+            "the accelerator's weight image (cpsdrive train writes weights.img)");
+  opts.flag("--untrained", o->untrained, "an untrained network (from --init-seed) instead of --weights");
+  opts.whole_number("--init-seed", o->untrained_seed, "N", "the untrained network's initial weights");
+  network_option(opts, o->task.network);
+  backend_option(opts, o->backend);
+  opts.integer("--episodes", o->episodes, 1, 1'000'000, "N", "episodes per weather");
+  weather_list_option(opts, o->weathers);
+  opts.whole_number("--seed-base", o->seed_base, "N",
+                    "first episode seed (keep it away from the training seeds)");
+  o->task.add_options(opts);
+  opts.flag("--no-reference", o->no_reference, "do not evaluate the reference driver beside the policy");
+  opts.text("--csv", o->csv, "FILE", "also write one row per episode (atomically)");
+  opts.flag("--quiet", o->quiet, "no progress lines (on stderr)");
+  opts.flag("--json", o->json, "print the metrics as one JSON document on stdout");
+  return [o] { return run_eval(*o); };
+}
+
+const command_registration registration{
+    {"eval", "evaluate a DDQN policy by the paper's metrics beside the reference driver", setup_eval}};
+
+}  // namespace
+}  // namespace cpsdrive::cli
