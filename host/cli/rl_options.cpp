@@ -74,6 +74,11 @@ void driving_task_options::add_options(option_set& opts) {
                "actuation delay in 20 ms steps");
   opts.integer("--max-steps", max_steps, 1, 10'000'000, "N",
                "episode length limit in 20 ms steps (truncation)");
+  // The nine actions' levels: training and evaluation of one policy must use the same ones.
+  opts.real("--steer-level", actions.steer, 0.001, 1.0, "S", "steer of the left and right actions");
+  opts.real("--hold-throttle", actions.hold_throttle, 0.0, 1.0, "T", "throttle of the hold actions");
+  opts.real("--accel-throttle", actions.accel_throttle, 0.0, 1.0, "T", "throttle of the accelerate actions");
+  opts.real("--brake-level", actions.brake, 0.001, 1.0, "B", "brake of the brake actions");
 }
 
 sim::observation_layout driving_task_options::layout() const {
@@ -89,6 +94,7 @@ sim::env_config driving_task_options::env_config(sim::weather sky) const {
   c.world.conditions.actuation_delay_steps = delay;
   c.world.max_episode_steps = max_steps;
   c.layout = layout();
+  c.actions = actions;
   return c;
 }
 

@@ -31,6 +31,7 @@ struct driving_task_options {
   double cut_ins = 0.5;
   int delay = 0;
   int max_steps = 3000;
+  sim::action_levels actions{};
   std::string network = "default16";  // set by the command from its --network (the layout follows it)
 
   void add_options(option_set& opts);

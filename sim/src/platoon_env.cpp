@@ -16,24 +16,6 @@ namespace cpsdrive::sim {
 
 namespace {
 
-struct action_entry {
-  double steer;
-  double throttle;
-  double brake;
-};
-
-constexpr std::array<action_entry, env_action_count> action_table{{
-    {0.25, 0.0, 0.5},
-    {0.25, 0.2, 0.0},
-    {0.25, 0.8, 0.0},
-    {0.0, 0.0, 0.5},
-    {0.0, 0.2, 0.0},
-    {0.0, 0.8, 0.0},
-    {-0.25, 0.0, 0.5},
-    {-0.25, 0.2, 0.0},
-    {-0.25, 0.8, 0.0},
-}};
-
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
 float to_float(double v) {
@@ -46,21 +28,36 @@ std::size_t observation_size_of(observation_layout layout) noexcept {
   return layout == observation_layout::paper_12 ? 12 : observation_size;
 }
 
-vehicle_controls action_to_controls(int action) {
+void validate(const action_levels& l) {
+  const auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  if (!in(l.steer, 0.0, 1.0) || l.steer == 0.0)
+    throw std::invalid_argument("cpsdrive::sim action_levels: steer must be in (0, 1]");
+  if (!in(l.brake, 0.0, 1.0) || l.brake == 0.0)
+    throw std::invalid_argument("cpsdrive::sim action_levels: brake must be in (0, 1]");
+  if (!in(l.hold_throttle, 0.0, 1.0) || !in(l.accel_throttle, 0.0, 1.0) ||
+      l.accel_throttle <= l.hold_throttle)
+    throw std::invalid_argument(
+        "cpsdrive::sim action_levels: throttles must be in [0, 1] with accel_throttle > hold_throttle");
+}
+
+vehicle_controls action_to_controls(int action, const action_levels& levels) {
   if (action < 0 || action >= env_action_count) {
     throw std::invalid_argument("cpsdrive::sim platoon_env: action " + std::to_string(action) +
                                 " outside 0.." + std::to_string(env_action_count - 1));
   }
-  const action_entry& e = action_table[static_cast<std::size_t>(action)];
+  const int steer_index = action / 3, longitudinal_index = action % 3;
   vehicle_controls c{};
-  c.steer = e.steer;
-  c.throttle = e.throttle;
-  c.brake = e.brake;
+  c.steer = steer_index == 0 ? levels.steer : steer_index == 2 ? -levels.steer : 0.0;
+  c.throttle = longitudinal_index == 1   ? levels.hold_throttle
+               : longitudinal_index == 2 ? levels.accel_throttle
+                                         : 0.0;
+  c.brake = longitudinal_index == 0 ? levels.brake : 0.0;
   c.shifting = gear_mode::automatic;
   return c;
 }
 
 platoon_env::platoon_env(env_config config) : config_(std::move(config)), world_(config_.world) {
+  validate(config_.actions);
   config_.reward.lane_half_width_m = 0.5 * world_.road().lane_width_m();
   if (std::isnan(config_.response_delay_s) || std::isinf(config_.response_delay_s)) {
     throw std::invalid_argument("cpsdrive::sim platoon_env: response_delay_s must be finite (< 0 = auto)");
@@ -116,7 +113,7 @@ observation platoon_env::sense_observation() {
 }
 
 step_result platoon_env::step(int action) {
-  return step_controls(action_to_controls(action));
+  return step_controls(action_to_controls(action, config_.actions));
 }
 
 step_result platoon_env::step_controls(const vehicle_controls& controls) {

@@ -136,9 +136,11 @@ driving_action to_driving_action(const vehicle_controls& c) noexcept {
                         std::clamp(c.brake, 0.0, 1.0)};
 }
 
-int nearest_action(const vehicle_controls& c) noexcept {
-  const int steer_index = c.steer > 0.125 ? 0 : (c.steer < -0.125 ? 2 : 1);
-  const int longitudinal_index = c.brake > 0.25 ? 0 : (c.throttle > 0.5 ? 2 : 1);
+int nearest_action(const vehicle_controls& c, const action_levels& levels) noexcept {
+  const double half_steer = 0.5 * levels.steer;
+  const int steer_index = c.steer > half_steer ? 0 : (c.steer < -half_steer ? 2 : 1);
+  const double accel_above = 0.5 * (levels.hold_throttle + levels.accel_throttle);
+  const int longitudinal_index = c.brake > 0.5 * levels.brake ? 0 : (c.throttle > accel_above ? 2 : 1);
   return 3 * steer_index + longitudinal_index;
 }
 

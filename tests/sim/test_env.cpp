@@ -101,24 +101,51 @@ vehicle_controls idm_follower(const platoon_env& env, std::size_t& hint) {
 }  // namespace
 
 TEST_CASE("action table maps the nine DDQN actions and rejects others", "[sim][env]") {
+  // The default levels: steer +-0.12, brake 0.5, hold throttle 0.35, accelerate 0.8.
   const vehicle_controls a0 = action_to_controls(0);
-  CHECK(a0.steer == 0.25);
+  CHECK(a0.steer == 0.12);
   CHECK(a0.brake == 0.5);
   CHECK(a0.throttle == 0.0);
   const vehicle_controls a4 = action_to_controls(4);
   CHECK(a4.steer == 0.0);
-  CHECK(a4.throttle == 0.2);
+  CHECK(a4.throttle == 0.35);
   CHECK(a4.brake == 0.0);
   const vehicle_controls a8 = action_to_controls(8);
-  CHECK(a8.steer == -0.25);
+  CHECK(a8.steer == -0.12);
   CHECK(a8.throttle == 0.8);
   CHECK(action_to_controls(5).throttle == 0.8);
-  CHECK(action_to_controls(6).steer == -0.25);
+  CHECK(action_to_controls(6).steer == -0.12);
   CHECK_THROWS_AS(action_to_controls(-1), std::invalid_argument);
   CHECK_THROWS_AS(action_to_controls(9), std::invalid_argument);
   platoon_env env{};
   CHECK_THROWS_AS(env.step(9), std::invalid_argument);
   CHECK_THROWS_AS(env.step(-3), std::invalid_argument);
+}
+
+TEST_CASE("action levels are configurable per env and checked", "[sim][env]") {
+  const action_levels coarse{0.25, 0.6, 0.2, 0.9};
+  const vehicle_controls a1 = action_to_controls(1, coarse);
+  CHECK(a1.steer == 0.25);
+  CHECK(a1.throttle == 0.2);
+  CHECK(action_to_controls(6, coarse).brake == 0.6);
+  CHECK(action_to_controls(8, coarse).throttle == 0.9);
+  env_config cfg{};
+  cfg.actions = coarse;
+  platoon_env a{cfg}, b{};
+  a.reset(3);
+  b.reset(3);
+  step_result ra{}, rb{};
+  for (int k = 0; k < 50; ++k) {
+    ra = a.step(2);
+    rb = b.step(2);
+  }
+  CHECK(ra.obs[12] != rb.obs[12]);  // steering 0.25 and 0.12 take the car to different offsets
+  for (const action_levels bad : {action_levels{0.0, 0.5, 0.35, 0.8}, action_levels{0.12, 1.5, 0.35, 0.8},
+                                  action_levels{0.12, 0.5, 0.8, 0.35}}) {
+    env_config c{};
+    c.actions = bad;
+    CHECK_THROWS_AS(platoon_env{c}, std::invalid_argument);
+  }
 }
 
 TEST_CASE("reset gives sixteen finite observations and the leader at the configured gap", "[sim][env]") {

@@ -106,7 +106,14 @@ TEST_CASE("nearest_action maps continuous controls onto the nine DDQN actions", 
   for (int a = 0; a < env_action_count; ++a) CHECK(nearest_action(action_to_controls(a)) == a);
   CHECK(nearest_action(command_for_test(0.6, 0.0, 0.0)) == 1 * 3 + 2);
   CHECK(nearest_action(command_for_test(0.0, 0.4, -0.9)) == 2 * 3 + 0);
-  CHECK(nearest_action(command_for_test(0.3, 0.0, 0.1)) == 1 * 3 + 1);
+  CHECK(nearest_action(command_for_test(0.3, 0.0, 0.05)) == 1 * 3 + 1);  // within half the steer level
+  CHECK(nearest_action(command_for_test(0.3, 0.0, 0.07)) == 0 * 3 + 1);  // beyond it: left
+  // The thresholds follow the levels: with steer 0.25 the same 0.07 is straight.
+  const action_levels coarse{0.25, 0.5, 0.2, 0.8};
+  for (int a = 0; a < env_action_count; ++a)
+    CHECK(nearest_action(action_to_controls(a, coarse), coarse) == a);
+  CHECK(nearest_action(command_for_test(0.3, 0.0, 0.07), coarse) == 1 * 3 + 1);
+  CHECK(nearest_action(command_for_test(0.55, 0.0, 0.0), coarse) == 1 * 3 + 2);  // above (0.2 + 0.8) / 2
   // throttle 0.2, brake 0.7, steer -0.4: the three channels of Eq. 16, and accel() = 0.2 - 0.7
   const driving_action d = to_driving_action(command_for_test(0.2, 0.7, -0.4));
   CHECK(d.steer == -0.4);

@@ -52,17 +52,32 @@ inline constexpr double obs_gear_scale = 6.0;
 inline constexpr double obs_gap_scale_m = 200.0;
 inline constexpr double obs_rel_speed_scale_mps = 20.0;
 
-// The discrete action table: action = 3 * steer_index + longitudinal_index.
-//   steer_index        0: steer +0.25 (left)   1: 0 (straight)       2: -0.25 (right)
-//   longitudinal_index 0: brake 0.5             1: hold, throttle 0.2  2: accelerate, throttle 0.8
-//   action | steer | throttle | brake        action | steer | throttle | brake
-//     0    | +0.25 |   0.0    |  0.5           5    |  0    |   0.8    |  0
-//     1    | +0.25 |   0.2    |  0             6    | -0.25 |   0.0    |  0.5
-//     2    | +0.25 |   0.8    |  0             7    | -0.25 |   0.2    |  0
-//     3    |  0    |   0.0    |  0.5           8    | -0.25 |   0.8    |  0
-//     4    |  0    |   0.2    |  0
-// Automatic gearbox. Throws std::invalid_argument for an action outside 0..8.
-vehicle_controls action_to_controls(int action);
+// The discrete actions: action = 3 * steer_index + longitudinal_index, with the levels of
+// action_levels (defaults in brackets):
+//   steer_index        0: steer +steer (left) [+0.12]   1: 0 (straight)   2: -steer (right) [-0.12]
+//   longitudinal_index 0: brake [0.5], throttle 0
+//                      1: hold, throttle hold_throttle [0.35]
+//                      2: accelerate, throttle accel_throttle [0.8]
+//   action | steer  | throttle | brake        action | steer  | throttle | brake
+//     0    | +steer |   0      | brake          5    |  0     | accel    |  0
+//     1    | +steer |   hold   |  0             6    | -steer |   0      | brake
+//     2    | +steer |   accel  |  0             7    | -steer |   hold   |  0
+//     3    |  0     |   0      | brake          8    | -steer |   accel  |  0
+//     4    |  0     |   hold   |  0
+// Why these levels (docs/sim-env.md, "Actions"): the reference driver's |steer| stays below 0.1 at
+// 80 mph (p99 0.073) and its cruise throttle is about 0.35, so +-0.12 covers every curve it drives
+// with room to correct, and "hold" is what it does most of the time (the behaviour similarity of
+// Eq. 16 compares the applied controls with its). Automatic gearbox.
+struct action_levels {
+  double steer = 0.12;          // (0, 1]
+  double brake = 0.5;           // (0, 1]
+  double hold_throttle = 0.35;  // [0, 1)
+  double accel_throttle = 0.8;  // (hold_throttle, 1]
+};
+// Throws std::invalid_argument naming the level out of range.
+void validate(const action_levels& levels);
+// Throws std::invalid_argument for an action outside 0..8.
+vehicle_controls action_to_controls(int action, const action_levels& levels = {});
 
 struct env_config {
   world_config world{};
@@ -71,6 +86,7 @@ struct env_config {
   double lane_change_safe_gap_m = 10.0;  // a lane change is legitimate when the new lane's follower is
                                          // at least this far behind and the new lane's gap ahead is larger
   observation_layout layout = observation_layout::default_16;
+  action_levels actions{};  // what the nine discrete actions apply
   // R_delay of the paper's Eq. 7; < 0 (default) = the episode's actuation delay plus one control step
   // (the command of step k acts from step k + 1 + delay).
   double response_delay_s = -1.0;

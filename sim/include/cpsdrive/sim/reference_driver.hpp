@@ -14,6 +14,7 @@
 #include "cpsdrive/sim/lateral_control.hpp"
 #include "cpsdrive/sim/metrics.hpp"
 #include "cpsdrive/sim/mobil.hpp"
+#include "cpsdrive/sim/platoon_env.hpp"
 #include "cpsdrive/sim/track.hpp"
 #include "cpsdrive/sim/vehicle.hpp"
 #include "cpsdrive/sim/world.hpp"
@@ -68,9 +69,10 @@ class reference_driver {
 // [0, 1] (the channels of Eq. 16; driving_action::accel() gives throttle - brake).
 driving_action to_driving_action(const vehicle_controls& controls) noexcept;
 
-// The DDQN action (0..8, see action_to_controls) closest to continuous controls: steer > 0.125 is
-// left, < -0.125 right, else straight; brake > 0.25 is "brake", else throttle > 0.5 "accelerate",
-// else "hold". Used to label demonstrations with discrete actions.
-int nearest_action(const vehicle_controls& controls) noexcept;
+// The DDQN action (0..8, see action_to_controls) closest to continuous controls, per channel: steer
+// beyond half the steer level is left / right, else straight; brake beyond half the brake level is
+// "brake", else throttle beyond the middle of hold and accelerate is "accelerate", else "hold". Used to
+// label demonstrations with discrete actions.
+int nearest_action(const vehicle_controls& controls, const action_levels& levels = {}) noexcept;
 
 }  // namespace cpsdrive::sim
