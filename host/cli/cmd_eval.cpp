@@ -2,6 +2,7 @@
 // episodes per weather, measured by the paper's metrics beside the reference driver on the same seeds
 // (sim/ evaluate_policy; docs/training.md).
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -32,6 +33,8 @@ struct eval_options {
   std::uint64_t seed_base = 1'000'000;  // far from the training seeds (0, 1, 2, ... per env stream)
   driving_task_options task;
   bool no_reference = false;
+  int q_episodes = 20;  // per weather, for the overestimation measure
+  double gamma = 0.99;  // its discount (the training's)
   std::string csv;
   bool quiet = false;
   bool json = false;
@@ -147,6 +150,62 @@ std::string episodes_csv(const policy_results& agent, const policy_results* ref)
   return s.str();
 }
 
+// Overestimation (van Hasselt et al.'s measure): the network's Q(s_t, a_t) of the action it takes
+// against the discounted return it then really gets, G_t = sum_k gamma^k r_{t+k}, over greedy episodes.
+// G_t is only known where the episode goes on long enough: steps closer than the discount horizon
+// (5 / (1 - gamma) steps, gamma^h < 0.7%) to a truncation are left out; a terminated episode's
+// returns are complete to its end.
+struct q_accuracy {
+  double mean_predicted_q = 0, mean_discounted_return = 0;
+  std::int64_t samples = 0;
+};
+
+q_accuracy measure_q_accuracy(const eval_options& o, const std::vector<sim::weather>& skies,
+                              rl::q_backend& backend) {
+  rl::matrix_f s(static_cast<Eigen::Index>(backend.n_inputs()), 1), q;
+  double sum_q = 0, sum_g = 0;
+  std::int64_t n = 0;
+  const auto horizon = static_cast<std::size_t>(std::ceil(5.0 / (1.0 - std::min(o.gamma, 0.999))));
+  for (const sim::weather sky : skies) {
+    sim::platoon_env env(o.task.env_config(sky));
+    for (int k = 0; k < o.q_episodes; ++k) {
+      sim::observation obs = env.reset(o.seed_base + static_cast<std::uint64_t>(k));
+      std::vector<double> predicted, rewards;
+      bool terminated = false;
+      for (;;) {
+        for (Eigen::Index i = 0; i < s.rows(); ++i) s(i, 0) = obs[static_cast<std::size_t>(i)];
+        backend.q_values(s, q);
+        Eigen::Index a = 0;
+        for (Eigen::Index j = 1; j < q.rows(); ++j) a = q(j, 0) > q(a, 0) ? j : a;
+        predicted.push_back(q(a, 0));
+        const sim::step_result r = env.step(static_cast<int>(a));
+        rewards.push_back(r.reward);
+        obs = r.obs;
+        if (r.terminated || r.truncated) {
+          terminated = r.terminated;
+          break;
+        }
+      }
+      std::vector<double> g(rewards.size() + 1, 0.0);
+      for (std::size_t t = rewards.size(); t-- > 0;) g[t] = rewards[t] + o.gamma * g[t + 1];
+      const std::size_t usable =
+          terminated ? rewards.size() : (rewards.size() > horizon ? rewards.size() - horizon : 0);
+      for (std::size_t t = 0; t < usable; ++t) {
+        sum_q += predicted[t];
+        sum_g += g[t];
+        ++n;
+      }
+    }
+  }
+  q_accuracy out;
+  out.samples = n;
+  if (n > 0) {
+    out.mean_predicted_q = sum_q / static_cast<double>(n);
+    out.mean_discounted_return = sum_g / static_cast<double>(n);
+  }
+  return out;
+}
+
 int run_eval(const eval_options& o) {
   if (o.weights.empty() == !o.untrained)
     throw usage_error("give exactly one of --weights FILE and --untrained");
@@ -176,6 +235,7 @@ int run_eval(const eval_options& o) {
     };
     ref = std::make_unique<policy_results>(evaluate(o, skies, reference, "reference"));
   }
+  const q_accuracy qa = o.q_episodes > 0 ? measure_q_accuracy(o, skies, *backend) : q_accuracy{};
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!o.csv.empty()) base::write_file_atomically(o.csv, episodes_csv(agent, ref.get()), "eval --csv");
 
@@ -187,6 +247,10 @@ int run_eval(const eval_options& o) {
     doc["backend"] = o.backend;
     doc["seed_base"] = o.seed_base;
     doc["wall_seconds"] = wall_s;
+    doc["mean_predicted_q"] = qa.mean_predicted_q;
+    doc["mean_discounted_return"] = qa.mean_discounted_return;
+    doc["overestimation"] = qa.mean_predicted_q - qa.mean_discounted_return;
+    doc["q_samples"] = qa.samples;
     for (std::size_t k = 0; k < skies.size(); ++k)
       doc[std::string(sim::weather_name(skies[k]))] = metrics_json(agent.per_weather[k]);
     if (ref) {
@@ -198,6 +262,12 @@ int run_eval(const eval_options& o) {
     print_json(doc);
   } else {
     print_table(skies, agent, ref.get());
+    if (qa.samples > 0) {
+      std::cout << "predicted Q " << fixed(qa.mean_predicted_q, 2) << " vs discounted return "
+                << fixed(qa.mean_discounted_return, 2) << ": overestimation "
+                << fixed(qa.mean_predicted_q - qa.mean_discounted_return, 2) << " (" << qa.samples
+                << " steps)" << std::endl;
+    }
   }
   return exit_ok;
 }
@@ -222,6 +292,9 @@ command_runner setup_eval(CLI::App& app) {
                     "first episode seed (keep it away from the training seeds)");
   o->task.add_options(opts);
   opts.flag("--no-reference", o->no_reference, "do not evaluate the reference driver beside the policy");
+  opts.integer("--q-episodes", o->q_episodes, 0, 1'000'000, "N",
+               "episodes per weather for predicted Q against the realized discounted return (0 = skip)");
+  opts.real("--gamma", o->gamma, 0.0, 0.9999, "G", "discount of that return (the training's)");
   opts.text("--csv", o->csv, "FILE", "also write one row per episode (atomically)");
   opts.flag("--quiet", o->quiet, "no progress lines (on stderr)");
   opts.flag("--json", o->json, "print the metrics as one JSON document on stdout");
