@@ -23,6 +23,7 @@ packages=(
   gcc-riscv64-unknown-elf             # bare-metal rv32 compiler: the raw CAN path must build without soft-float
   clang                               # clang++ with libFuzzer: the fuzz stage (scripts/fuzz.sh, docs/fuzzing.md)
   libclang-rt-14-dev                  # clang's runtimes: libFuzzer, ASan and UBSan for the fuzz targets
+  python3-matplotlib                  # the paper's figures and the learning curves (scripts/plot-figures.py)
 )
 
 # The optional benchmarks' tools: large, and never needed by the build or the test command.
@@ -30,6 +31,8 @@ if [ "${1:-}" = "--bench" ]; then
   packages+=(
     torcs                             # TORCS 1.3.7 itself: the yardstick of sim/bench/torcs_compare.py
     linux-perf                        # perf record/report: profiling the simulator's step
+    python3-torch                     # PyTorch 1.13: the anchor of the update-step benchmarks
+    libopenblas0-pthread              # ... with OpenBLAS, as the anchor was measured (hls/bench/torch_train_step.py)
   )
 elif [ $# -gt 0 ]; then
   echo "install-deps: unknown argument '$1' (usage: scripts/install-deps.sh [--bench])" >&2

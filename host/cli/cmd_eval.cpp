@@ -42,7 +42,14 @@ struct eval_options {
 
 // The keys of one metrics object in --json (the names, units in the names).
 nlohmann::json metrics_json(const sim::aggregate_summary& a) {
+  // Means (the paper's metrics) and, with "_sd", their standard deviation across episodes.
   return {{"episodes", a.episodes},
+          {"behaviour_similarity_sd", a.behaviour_similarity.std_dev},
+          {"distance_m_sd", a.distance_m.std_dev},
+          {"speed_std_sd", a.speed_std_mps.std_dev},
+          {"total_reward_sd", a.total_reward.std_dev},
+          {"timesteps_sd", a.timesteps.std_dev},
+          {"mean_speed_mps_sd", a.mean_speed_mps.std_dev},
           {"collision_rate", a.collision_rate},
           {"behaviour_similarity", a.behaviour_similarity.mean},
           {"distance_m", a.distance_m.mean},
