@@ -13,6 +13,14 @@ target_link_libraries(cpsdrive_host_rl PUBLIC Eigen3::Eigen cpsdrive_base)
 # (tests/host/rl/test_no_alloc.cpp); the main thread's 8 MiB stack holds that easily.
 target_compile_definitions(cpsdrive_host_rl PUBLIC EIGEN_DONT_PARALLELIZE EIGEN_STACK_ALLOCATION_LIMIT=1048576)
 cpsdrive_warnings(cpsdrive_host_rl)
+# The float back end is bound by its matrix products; without -march they use SSE2 only. Setting this
+# (e.g. x86-64-v3: AVX2 + FMA, 2.5x the CartPole rate on an AMD EPYC) builds the RL library and what
+# links it for that CPU. FMA rounds differently, so the learned weights differ from a default build's
+# (each build stays deterministic).
+set(CPSDRIVE_RL_MARCH "" CACHE STRING "-march for the RL trainer core and its users (empty: the compiler's default)")
+if(CPSDRIVE_RL_MARCH)
+  target_compile_options(cpsdrive_host_rl PUBLIC -march=${CPSDRIVE_RL_MARCH})
+endif()
 
 # `cpsdrive-rl-cartpole`: the CartPole-v1 check of the trainer over several seeds (docs/rl-trainer.md).
 add_executable(cpsdrive-rl-cartpole tools/rl_cartpole.cpp)
