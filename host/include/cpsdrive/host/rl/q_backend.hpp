@@ -9,14 +9,17 @@
 //   the same `discount` (n-step with truncated episodes mixes gamma^k, k < n: such a batch must be split
 //   or n kept at 1); the back end should throw std::invalid_argument on mixed discounts.
 // - no importance-sampling weights (the kernel's loss is the plain batch mean): prioritized replay's
-//   weights must be empty, and the TD errors the report returns must come from an extra forward pass
-//   (op "forward" per state, or a kernel extension), because the kernel returns only the mean loss.
-// - Double DQN only (no plain-DQN switch), Huber/MSE fixed at synthesis, SGD with momentum only (no
-//   Adam), no gradient clipping, batch size <= DDQN_MAX_BATCH (64) and the kernel's own n_in/n_actions.
+//   weights must be empty, and the TD errors the report returns must come from extra forward passes
+//   (DDQN_OP_INFER, one state per call, or a kernel extension): the kernel returns only the mean loss.
+// - q_values() on a batch: one DDQN_OP_INFER per column (the kernel infers state[0] only).
+// - Double DQN only (no plain-DQN switch), Huber or MSE fixed at synthesis (C::huber_loss), SGD with
+//   momentum only (no Adam), no gradient clipping, batch size <= DDQN_MAX_BATCH (64) and the kernel's
+//   own n_in/n_actions.
 // - update_target(tau) maps to DDQN_OP_SOFT_UPDATE with phi = 1 - tau (the kernel's phi weighs the
-//   *target*: target <- phi target + (1 - phi) online).
-// - serialize(): the weight image (DDQN_OP_READ_WEIGHTS) plus the momentum, which the kernel keeps in
-//   BRAM and would have to expose for a checkpoint to resume bit-exactly.
+//   *target*: target <- phi target + (1 - phi) online), tau = 1 to DDQN_OP_SYNC_TARGET.
+// - serialize(): DDQN_OP_STORE_WEIGHTS exports the online weights only, and DDQN_OP_LOAD_WEIGHTS
+//   resets the target and the momentum, so a bit-exact resume needs the kernel to expose the target,
+//   the 28-bit masters and the momentum it keeps in BRAM (a kernel extension).
 #pragma once
 
 #include <Eigen/Core>
