@@ -62,9 +62,9 @@ std::string trainer_config::describe() const {
     << "\nper_alpha=" << per_alpha << "\nper_beta0=" << per_beta0
     << "\ntarget=" << (train.target == td_target::double_dqn ? "double_dqn" : "dqn")
     << "\nloss=" << (train.loss == td_loss::huber ? "huber" : "mse")
-    << "\nlearning_rate=" << train.learning_rate << "\nlearning_rate_end_fraction=" << learning_rate_end_fraction
-    << "\nmax_grad_norm=" << train.max_grad_norm
-    << "\nseed=" << seed << "\n";
+    << "\nlearning_rate=" << train.learning_rate
+    << "\nlearning_rate_end_fraction=" << learning_rate_end_fraction
+    << "\nmax_grad_norm=" << train.max_grad_norm << "\nseed=" << seed << "\n";
   return o.str();
 }
 

@@ -238,3 +238,27 @@ TEST_CASE("a batch with an action out of range or wrong shapes is refused", "[rl
   c.rewards.resize(3);
   CHECK_THROWS_AS(be.train(c, adam_options()), std::invalid_argument);
 }
+
+TEST_CASE("gradient clipping scales the step to the global norm limit", "[rl]") {
+  rl::float_backend_config c = small_config(8);
+  c.optimizer.kind = rl::optimizer_kind::sgd_momentum;
+  rl::ddqn_learner<double> probe(c), clipped(c), free(c);
+  const auto b = random_batch<double>(21, 16, 3, 3, false);
+  Eigen::VectorXd y;
+  probe.targets(b, rl::td_target::double_dqn, y);
+  probe.loss_and_gradient(b, y, rl::td_loss::huber);
+  const Eigen::VectorXd g = probe.gradient();
+  const Eigen::VectorXd w0 = probe.online().params();
+  rl::train_options o;
+  o.learning_rate = 1.0f;
+  rl::train_report r;
+  // First SGD step: w = w0 - lr g. With the limit at a tenth of |g|, g is scaled by limit / (|g| + 1e-6).
+  o.max_grad_norm = static_cast<float>(0.1 * g.norm());
+  clipped.train(b, o, r);
+  const double scale = static_cast<double>(o.max_grad_norm) / (g.norm() + 1e-6);
+  CHECK((clipped.online().params() - (w0 - scale * g)).cwiseAbs().maxCoeff() < 1e-12);
+  // A limit above |g| leaves the step alone.
+  o.max_grad_norm = static_cast<float>(10 * g.norm());
+  free.train(b, o, r);
+  CHECK((free.online().params() - (w0 - g)).cwiseAbs().maxCoeff() < 1e-12);
+}
