@@ -8,3 +8,15 @@ cpsdrive_add_catch_test(rl_tests LABEL rl
 # Its own program: this test arms Eigen's runtime malloc check, which must not change the other tests'
 # Eigen code.
 cpsdrive_add_catch_test(rl_no_alloc_tests LABEL rl SOURCES test_no_alloc.cpp LIBS cpsdrive_host_rl)
+
+# cpsdrive-rl-cartpole's usage errors: exit 2 with the option named (the 3-seed run itself is not a
+# test: docs/rl-trainer.md).
+cpsdrive_add_expected_failure(rl_cartpole_unknown_option LABEL rl
+  REGEX "unknown option '--frobnicate'"
+  COMMAND $<TARGET_FILE:cpsdrive-rl-cartpole> --frobnicate)
+cpsdrive_add_expected_failure(rl_cartpole_bad_seeds LABEL rl
+  REGEX "--seeds: value '1,x' is not a comma-separated list of integers"
+  COMMAND $<TARGET_FILE:cpsdrive-rl-cartpole> --seeds 1,x)
+cpsdrive_add_expected_failure(rl_cartpole_bad_total LABEL rl
+  REGEX "--total-timesteps: value '0' is not a positive integer"
+  COMMAND $<TARGET_FILE:cpsdrive-rl-cartpole> --total-timesteps 0)

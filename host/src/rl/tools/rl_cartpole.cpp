@@ -32,25 +32,41 @@ struct options {
   bool cleanrl = false;  // --preset cleanrl: CleanRL dqn.py's CartPole defaults, for the speed comparison
 };
 
-std::vector<std::uint64_t> parse_list(const char* s) {
+// A non-empty comma-separated list of non-negative integers (the option named in the error).
+std::vector<std::uint64_t> parse_list(const std::string& option, const char* s) {
+  const auto bad = [&] {
+    return std::invalid_argument(option + ": value '" + s + "' is not a comma-separated list of integers");
+  };
   std::vector<std::uint64_t> v;
   for (const char* p = s; *p != '\0';) {
     char* end = nullptr;
+    if (*p < '0' || *p > '9') throw bad();
     v.push_back(std::strtoull(p, &end, 10));
-    if (end == p) throw std::invalid_argument(std::string("not a list of integers: '") + s + "'");
+    if (*end != ',' && *end != '\0') throw bad();
     p = *end == ',' ? end + 1 : end;
-    if (*end != ',' && *end != '\0')
-      throw std::invalid_argument(std::string("not a list of integers: '") + s + "'");
   }
+  if (v.empty()) throw bad();
   return v;
 }
 
+// One positive integer (the option named in the error).
+std::uint64_t single(const std::string& option, const char* v) {
+  char* end = nullptr;
+  const unsigned long long n = std::strtoull(v, &end, 10);
+  if (end == v || *end != '\0' || n == 0 || v[0] == '-') {
+    throw std::invalid_argument(option + ": value '" + v + "' is not a positive integer");
+  }
+  return n;
+}
+
 [[noreturn]] void usage(int code) {
-  std::fprintf(code == 0 ? stdout : stderr,
-               "usage: cpsdrive-rl-cartpole [--preset rlzoo|cleanrl] [--seeds 0,1,2] [--total-timesteps "
-               "100000] [--eval-interval 5000]\n"
-               "                            [--eval-episodes 100] [--hidden 256,256] [--lr-end-fraction 1]\n"
-               "                            [--print-config]\n");
+  std::fprintf(
+      code == 0 ? stdout : stderr,
+      "usage: cpsdrive-rl-cartpole [--preset rlzoo|cleanrl] [--seeds 0,1,2] [--total-timesteps "
+      "100000] [--eval-interval 5000]\n"
+      "                            [--eval-episodes 100] [--hidden 256,256] [--lr-end-fraction 1]\n"
+      "                            [--print-config]\n"
+      "--preset cleanrl also sets --hidden 120,84 and --total-timesteps 500000; later options override.\n");
   std::exit(code);
 }
 
@@ -91,16 +107,17 @@ int main(int argc, char** argv) {
         return argv[++i];
       };
       if (a == "--seeds") {
-        o.seeds = parse_list(value());
+        o.seeds = parse_list(a, value());
       } else if (a == "--total-timesteps") {
-        o.total_timesteps = parse_list(value()).at(0);
+        o.total_timesteps = single(a, value());
       } else if (a == "--eval-interval") {
-        o.eval_interval = parse_list(value()).at(0);
+        o.eval_interval = single(a, value());
       } else if (a == "--eval-episodes") {
-        o.eval_episodes = static_cast<unsigned>(parse_list(value()).at(0));
+        o.eval_episodes = static_cast<unsigned>(single(a, value()));
+        if (o.eval_episodes == 0) throw std::invalid_argument(a + ": must be > 0");
       } else if (a == "--hidden") {
         o.hidden.clear();
-        for (const auto h : parse_list(value())) o.hidden.push_back(static_cast<unsigned>(h));
+        for (const auto h : parse_list(a, value())) o.hidden.push_back(static_cast<unsigned>(h));
       } else if (a == "--preset") {
         const std::string v = value();
         if (v != "rlzoo" && v != "cleanrl")
@@ -111,7 +128,12 @@ int main(int argc, char** argv) {
           o.total_timesteps = 500000;
         }
       } else if (a == "--lr-end-fraction") {
-        o.lr_end_fraction = std::stod(value());
+        const char* v = value();
+        char* end = nullptr;
+        o.lr_end_fraction = std::strtod(v, &end);
+        if (end == v || *end != '\0' || !(o.lr_end_fraction >= 0)) {
+          throw std::invalid_argument(a + ": value '" + v + "' is not a number >= 0");
+        }
       } else if (a == "--print-config") {
         o.print_config = true;
       } else if (a == "--help" || a == "-h") {
