@@ -29,6 +29,8 @@ struct options {
   std::vector<unsigned> hidden{256, 256};
   bool print_config = false;
   double lr_end_fraction = 1.0;
+  bool prioritized = false;
+  unsigned n_step = 1;
   bool cleanrl = false;  // --preset cleanrl: CleanRL dqn.py's CartPole defaults, for the speed comparison
 };
 
@@ -65,6 +67,7 @@ std::uint64_t single(const std::string& option, const char* v) {
       "usage: cpsdrive-rl-cartpole [--preset rlzoo|cleanrl] [--seeds 0,1,2] [--total-timesteps "
       "100000] [--eval-interval 5000]\n"
       "                            [--eval-episodes 100] [--hidden 256,256] [--lr-end-fraction 1]\n"
+      "                            [--prioritized] [--n-step 1]\n"
       "                            [--print-config]\n"
       "--preset cleanrl also sets --hidden 120,84 and --total-timesteps 500000; later options override.\n");
   std::exit(code);
@@ -134,6 +137,10 @@ int main(int argc, char** argv) {
         if (end == v || *end != '\0' || !(o.lr_end_fraction >= 0)) {
           throw std::invalid_argument(a + ": value '" + v + "' is not a number >= 0");
         }
+      } else if (a == "--prioritized") {
+        o.prioritized = true;
+      } else if (a == "--n-step") {
+        o.n_step = static_cast<unsigned>(single(a, value()));
       } else if (a == "--print-config") {
         o.print_config = true;
       } else if (a == "--help" || a == "-h") {
@@ -168,6 +175,8 @@ int main(int argc, char** argv) {
     rl::trainer_config c = cartpole_config(seed, o.total_timesteps, o.cleanrl);
     c.eval_interval = o.eval_interval;
     c.learning_rate_end_fraction = o.lr_end_fraction;
+    c.prioritized = o.prioritized;
+    c.n_step = o.n_step;
     if (o.print_config && seed == o.seeds.front()) std::printf("%s", c.describe().c_str());
     std::uint64_t first_at = 0;
     std::string first_state;  // the back end's state at the first evaluation at the bar
