@@ -71,3 +71,36 @@ TEST_CASE("double dqn learns cartpole to a greedy mean of 475 over 100 episodes"
   CHECK(reached_at > 0);
   CHECK(reached_at <= 100000);
 }
+
+TEST_CASE("the progress hook reports env steps epsilon returns and rate at its interval", "[rl]") {
+  rl::float_backend_config bc;
+  bc.hidden = {8};
+  rl::float_backend be(bc);
+  rl::cartpole_vector_env env(2);
+  rl::trainer_config c;
+  c.total_timesteps = 3000;
+  c.learning_starts = 500;
+  c.train_frequency = 100;
+  c.gradient_steps = 1;
+  c.buffer_size = 1000;
+  c.exploration_fraction = 0.5;  // epsilon 1 -> 0.04 over 1,500 steps
+  c.progress_interval = 1000;
+  std::vector<rl::train_progress> seen;
+  rl::trainer_hooks hooks;
+  hooks.on_progress = [&](const rl::train_progress& p) { seen.push_back(p); };
+  rl::train_dqn(be, env, c, hooks);
+  REQUIRE(seen.size() == 3);
+  CHECK(seen[0].env_steps == 1000);
+  CHECK(seen[0].epsilon == Approx(1.0 - 0.96 * 1000.0 / 1500.0));
+  CHECK(seen[1].env_steps == 2000);
+  CHECK(seen[1].epsilon == Approx(0.04));
+  CHECK(seen[2].env_steps == 3000);
+  CHECK(seen[2].gradient_steps == 3000 / 100 - 500 / 100);
+  for (const rl::train_progress& p : seen) {
+    CHECK(p.episodes > 0);
+    // 1 per step: early (mostly random) episodes last tens of steps, none beyond the 500-step limit.
+    CHECK(p.recent_mean_return > 5.0);
+    CHECK(p.recent_mean_return <= 500.0);
+    CHECK(p.steps_per_second > 0);
+  }
+}
