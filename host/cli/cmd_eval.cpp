@@ -1,0 +1,315 @@
+// `cpsdrive eval`: a DDQN policy (a weight image, or an untrained network) driven greedily over N
+// episodes per weather, measured by the paper's metrics beside the reference driver on the same seeds
+// (sim/ evaluate_policy; docs/training.md).
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "cli/command.hpp"
+#include "cli/json_output.hpp"
+#include "cli/progress.hpp"
+#include "cli/rl_options.hpp"
+#include "cpsdrive/base/atomic_file.hpp"
+#include "cpsdrive/host/rl/kernel_networks.hpp"
+#include "cpsdrive/sim/evaluation.hpp"
+#include "cpsdrive/sim/metrics.hpp"
+
+namespace cpsdrive::cli {
+namespace {
+
+struct eval_options {
+  std::string weights;
+  std::uint64_t untrained_seed = 0;
+  bool untrained = false;
+  std::string backend = "float";
+  int episodes = 100;
+  std::string weathers = "clear,rain,fog";
+  std::uint64_t seed_base = 1'000'000;  // far from the training seeds (0, 1, 2, ... per env stream)
+  driving_task_options task;
+  bool no_reference = false;
+  int q_episodes = 20;  // per weather, for the overestimation measure
+  double gamma = 0.99;  // its discount (the training's)
+  std::string csv;
+  bool quiet = false;
+  bool json = false;
+};
+
+// The keys of one metrics object in --json (the names, units in the names).
+nlohmann::json metrics_json(const sim::aggregate_summary& a) {
+  // Means (the paper's metrics) and, with "_sd", their standard deviation across episodes.
+  return {{"episodes", a.episodes},
+          {"behaviour_similarity_sd", a.behaviour_similarity.std_dev},
+          {"distance_m_sd", a.distance_m.std_dev},
+          {"speed_std_sd", a.speed_std_mps.std_dev},
+          {"total_reward_sd", a.total_reward.std_dev},
+          {"timesteps_sd", a.timesteps.std_dev},
+          {"mean_speed_mps_sd", a.mean_speed_mps.std_dev},
+          {"collision_rate", a.collision_rate},
+          {"behaviour_similarity", a.behaviour_similarity.mean},
+          {"distance_m", a.distance_m.mean},
+          {"speed_std", a.speed_std_mps.mean},
+          {"total_reward", a.total_reward.mean},
+          {"timesteps", a.timesteps.mean},
+          {"mean_speed_mps", a.mean_speed_mps.mean},
+          {"mean_time_headway_s", a.mean_time_headway_s.mean},
+          {"mean_lane_centre_error_m", a.mean_lane_centre_error_m.mean}};
+}
+
+struct policy_results {
+  std::vector<sim::aggregate_summary> per_weather;
+  sim::aggregate_summary all;
+  std::vector<sim::evaluated_episode> episodes;
+};
+
+template <class Policy>
+policy_results evaluate(const eval_options& o, const std::vector<sim::weather>& skies, const Policy& policy,
+                        const std::string& who) {
+  policy_results out;
+  sim::episode_aggregate all;
+  progress_line progress("eval (" + who + "):", "episodes");
+  const auto total = static_cast<std::int64_t>(skies.size()) * o.episodes;
+  std::int64_t done = 0;
+  for (const sim::weather sky : skies) {
+    sim::platoon_env env(o.task.env_config(sky));
+    std::vector<std::uint64_t> seeds;
+    for (int k = 0; k < o.episodes; ++k) seeds.push_back(o.seed_base + static_cast<std::uint64_t>(k));
+    const sim::evaluation_result r = sim::evaluate_policy(env, policy, sim::reference_driver_params{}, seeds,
+                                                          [&](std::size_t, std::size_t) {
+                                                            if (!o.quiet) progress.update(++done, total);
+                                                          });
+    out.per_weather.push_back(r.aggregate);
+    for (const sim::evaluated_episode& e : r.episodes) {
+      all.add_episode(e.summary);
+      out.episodes.push_back(e);
+    }
+  }
+  out.all = all.summary();
+  return out;
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+void print_table(const std::vector<sim::weather>& skies, const policy_results& agent,
+                 const policy_results* ref) {
+  struct row {
+    const char* name;
+    double sim::aggregate_summary::*plain = nullptr;
+    sim::stat_summary sim::aggregate_summary::*stat = nullptr;
+    int digits;
+  };
+  const std::vector<row> rows{
+      {"collision rate", &sim::aggregate_summary::collision_rate, nullptr, 3},
+      {"behaviour similarity", nullptr, &sim::aggregate_summary::behaviour_similarity, 3},
+      {"distance (m)", nullptr, &sim::aggregate_summary::distance_m, 0},
+      {"mean speed (m/s)", nullptr, &sim::aggregate_summary::mean_speed_mps, 2},
+      {"speed std (m/s)", nullptr, &sim::aggregate_summary::speed_std_mps, 3},
+      {"total reward", nullptr, &sim::aggregate_summary::total_reward, 1},
+      {"timesteps", nullptr, &sim::aggregate_summary::timesteps, 0}};
+  const auto value = [](const sim::aggregate_summary& a, const row& r) {
+    return r.plain ? a.*(r.plain) : (a.*(r.stat)).mean;
+  };
+  std::cout << std::left << std::setw(22) << "metric";
+  for (const sim::weather w : skies) {
+    const std::string n(sim::weather_name(w));
+    std::cout << std::right << std::setw(11) << n + " DDQN" << (ref ? std::setw(10) : std::setw(0))
+              << (ref ? n + " ref" : "");
+  }
+  std::cout << std::right << std::setw(11) << "all DDQN" << (ref ? std::setw(10) : std::setw(0))
+            << (ref ? "all ref" : "") << "\n";
+  for (const row& r : rows) {
+    std::cout << std::left << std::setw(22) << r.name << std::right;
+    for (std::size_t k = 0; k < skies.size(); ++k) {
+      std::cout << std::setw(11) << fixed(value(agent.per_weather[k], r), r.digits);
+      if (ref) std::cout << std::setw(10) << fixed(value(ref->per_weather[k], r), r.digits);
+    }
+    std::cout << std::setw(11) << fixed(value(agent.all, r), r.digits);
+    if (ref) std::cout << std::setw(10) << fixed(value(ref->all, r), r.digits);
+    std::cout << "\n";
+  }
+  std::cout << "episodes per weather: " << agent.per_weather.front().episodes << std::endl;
+}
+
+std::string episodes_csv(const policy_results& agent, const policy_results* ref) {
+  std::ostringstream s;
+  s << "policy,seed,conditions,collided,timesteps,total_reward,distance_m,mean_speed_mps,speed_std_mps,"
+       "behaviour_similarity\n";
+  s << std::setprecision(9);
+  const auto rows = [&](const policy_results& p, const char* who) {
+    for (const sim::evaluated_episode& e : p.episodes) {
+      const sim::episode_summary& m = e.summary;
+      s << who << "," << e.seed << ",\"" << e.conditions << "\"," << (m.collided ? 1 : 0) << ","
+        << m.timesteps << "," << m.total_reward << "," << m.distance_m << "," << m.mean_speed_mps << ","
+        << m.speed_std_mps << "," << m.behaviour_similarity << "\n";
+    }
+  };
+  rows(agent, "ddqn");
+  if (ref) rows(*ref, "reference");
+  return s.str();
+}
+
+// Overestimation (van Hasselt et al.'s measure): the network's Q(s_t, a_t) of the action it takes
+// against the discounted return it then really gets, G_t = sum_k gamma^k r_{t+k}, over greedy episodes.
+// G_t is only known where the episode goes on long enough: steps closer than the discount horizon
+// (5 / (1 - gamma) steps, gamma^h < 0.7%) to a truncation are left out; a terminated episode's
+// returns are complete to its end.
+struct q_accuracy {
+  double mean_predicted_q = 0, mean_discounted_return = 0;
+  std::int64_t samples = 0;
+};
+
+q_accuracy measure_q_accuracy(const eval_options& o, const std::vector<sim::weather>& skies,
+                              rl::q_backend& backend) {
+  rl::matrix_f s(static_cast<Eigen::Index>(backend.n_inputs()), 1), q;
+  double sum_q = 0, sum_g = 0;
+  std::int64_t n = 0;
+  const auto horizon = static_cast<std::size_t>(std::ceil(5.0 / (1.0 - std::min(o.gamma, 0.999))));
+  for (const sim::weather sky : skies) {
+    sim::platoon_env env(o.task.env_config(sky));
+    for (int k = 0; k < o.q_episodes; ++k) {
+      sim::observation obs = env.reset(o.seed_base + static_cast<std::uint64_t>(k));
+      std::vector<double> predicted, rewards;
+      bool terminated = false;
+      for (;;) {
+        for (Eigen::Index i = 0; i < s.rows(); ++i) s(i, 0) = obs[static_cast<std::size_t>(i)];
+        backend.q_values(s, q);
+        Eigen::Index a = 0;
+        for (Eigen::Index j = 1; j < q.rows(); ++j) a = q(j, 0) > q(a, 0) ? j : a;
+        predicted.push_back(q(a, 0));
+        const sim::step_result r = env.step(static_cast<int>(a));
+        rewards.push_back(r.reward);
+        obs = r.obs;
+        if (r.terminated || r.truncated) {
+          terminated = r.terminated;
+          break;
+        }
+      }
+      std::vector<double> g(rewards.size() + 1, 0.0);
+      for (std::size_t t = rewards.size(); t-- > 0;) g[t] = rewards[t] + o.gamma * g[t + 1];
+      const std::size_t usable =
+          terminated ? rewards.size() : (rewards.size() > horizon ? rewards.size() - horizon : 0);
+      for (std::size_t t = 0; t < usable; ++t) {
+        sum_q += predicted[t];
+        sum_g += g[t];
+        ++n;
+      }
+    }
+  }
+  q_accuracy out;
+  out.samples = n;
+  if (n > 0) {
+    out.mean_predicted_q = sum_q / static_cast<double>(n);
+    out.mean_discounted_return = sum_g / static_cast<double>(n);
+  }
+  return out;
+}
+
+int run_eval(const eval_options& o) {
+  if (o.weights.empty() == !o.untrained)
+    throw usage_error("give exactly one of --weights FILE and --untrained");
+  const std::vector<sim::weather> skies = parse_weather_list(o.weathers);
+  rl::network_options net;
+  net.network = parse_network(o.task.network);
+  net.backend = parse_backend(o.backend);
+  net.seed = o.untrained_seed;
+  std::unique_ptr<rl::q_backend> backend =
+      o.untrained ? rl::make_network(net)
+                  : rl::network_from_image(net, rl::read_network_image(net.network, o.weights),
+                                           "weight image '" + o.weights + "'");
+  rl::greedy_policy greedy(*backend);
+  const sim::discrete_policy policy = [&](const sim::observation& obs) {
+    return static_cast<int>(greedy.act(obs.data()));
+  };
+
+  const auto started = std::chrono::steady_clock::now();
+  const policy_results agent = evaluate(o, skies, policy, "DDQN");
+  std::unique_ptr<policy_results> ref;
+  if (!o.no_reference) {
+    // The reference driver as the driver: its own instance, reset at every episode's first step.
+    sim::reference_driver driver{};
+    const sim::controls_policy reference = [&](const sim::platoon_env& e) {
+      if (e.sim_world().state().step == 0) driver.reset(e.sim_world());
+      return driver.act(e.sim_world());
+    };
+    ref = std::make_unique<policy_results>(evaluate(o, skies, reference, "reference"));
+  }
+  const q_accuracy qa = o.q_episodes > 0 ? measure_q_accuracy(o, skies, *backend) : q_accuracy{};
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (!o.csv.empty()) base::write_file_atomically(o.csv, episodes_csv(agent, ref.get()), "eval --csv");
+
+  if (o.json) {
+    nlohmann::json doc = metrics_json(agent.all);
+    doc["command"] = "eval";
+    doc["weights"] = o.untrained ? "untrained:" + std::to_string(o.untrained_seed) : o.weights;
+    doc["network"] = o.task.network;
+    doc["backend"] = o.backend;
+    doc["seed_base"] = o.seed_base;
+    doc["wall_seconds"] = wall_s;
+    doc["mean_predicted_q"] = qa.mean_predicted_q;
+    doc["mean_discounted_return"] = qa.mean_discounted_return;
+    doc["overestimation"] = qa.mean_predicted_q - qa.mean_discounted_return;
+    doc["q_samples"] = qa.samples;
+    for (std::size_t k = 0; k < skies.size(); ++k)
+      doc[std::string(sim::weather_name(skies[k]))] = metrics_json(agent.per_weather[k]);
+    if (ref) {
+      nlohmann::json r = metrics_json(ref->all);
+      for (std::size_t k = 0; k < skies.size(); ++k)
+        r[std::string(sim::weather_name(skies[k]))] = metrics_json(ref->per_weather[k]);
+      doc["reference"] = r;
+    }
+    print_json(doc);
+  } else {
+    print_table(skies, agent, ref.get());
+    if (qa.samples > 0) {
+      std::cout << "predicted Q " << fixed(qa.mean_predicted_q, 2) << " vs discounted return "
+                << fixed(qa.mean_discounted_return, 2) << ": overestimation "
+                << fixed(qa.mean_predicted_q - qa.mean_discounted_return, 2) << " (" << qa.samples
+                << " steps)" << std::endl;
+    }
+  }
+  return exit_ok;
+}
+
+command_runner setup_eval(CLI::App& app) {
+  auto o = std::make_shared<eval_options>();
+  option_set opts(app);
+  opts.footer(
+      "Drives the policy greedily (argmax Q) for N episodes per weather on seeds SEED_BASE, SEED_BASE+1, "
+      "...\n"
+      "and the reference driver on the same seeds; prints the paper's metrics side by side.\n"
+      "See docs/training.md.");
+  opts.text("--weights", o->weights, "FILE",
+            "the accelerator's weight image (cpsdrive train writes weights.img)");
+  opts.flag("--untrained", o->untrained, "an untrained network (from --init-seed) instead of --weights");
+  opts.whole_number("--init-seed", o->untrained_seed, "N", "the untrained network's initial weights");
+  network_option(opts, o->task.network);
+  backend_option(opts, o->backend);
+  opts.integer("--episodes", o->episodes, 1, 1'000'000, "N", "episodes per weather");
+  weather_list_option(opts, o->weathers);
+  opts.whole_number("--seed-base", o->seed_base, "N",
+                    "first episode seed (keep it away from the training seeds)");
+  o->task.add_options(opts);
+  opts.flag("--no-reference", o->no_reference, "do not evaluate the reference driver beside the policy");
+  opts.integer("--q-episodes", o->q_episodes, 0, 1'000'000, "N",
+               "episodes per weather for predicted Q against the realized discounted return (0 = skip)");
+  opts.real("--gamma", o->gamma, 0.0, 0.9999, "G", "discount of that return (the training's)");
+  opts.text("--csv", o->csv, "FILE", "also write one row per episode (atomically)");
+  opts.flag("--quiet", o->quiet, "no progress lines (on stderr)");
+  opts.flag("--json", o->json, "print the metrics as one JSON document on stdout");
+  return [o] { return run_eval(*o); };
+}
+
+const command_registration registration{
+    {"eval", "evaluate a DDQN policy by the paper's metrics beside the reference driver", setup_eval}};
+
+}  // namespace
+}  // namespace cpsdrive::cli
