@@ -2,24 +2,14 @@
 // network (the Eigen float MLP of float_backend.hpp now, the hls kernel's C-simulation later).
 // Host-only; depends on Eigen and the C++ library, never on sim/ or the firmware.
 //
-// A second back end, the fixed-point kernel `ddqn_top` (hls/include/cpsdrive/hls/ddqn_top.hpp) in
-// C-simulation, computes the Double-DQN target, the loss and an SGD-momentum step inside the kernel.
-// To implement this interface it will need, and the trainer must then respect:
-// - a scalar discount per call: ddqn_top takes one `gamma`, so every transition of a batch must carry
-//   the same `discount` (n-step with truncated episodes mixes gamma^k, k < n: such a batch must be split
-//   or n kept at 1); the back end should throw std::invalid_argument on mixed discounts.
-// - no importance-sampling weights (the kernel's loss is the plain batch mean): prioritized replay's
-//   weights must be empty, and the TD errors the report returns must come from extra forward passes
-//   (DDQN_OP_INFER, one state per call, or a kernel extension): the kernel returns only the mean loss.
-// - q_values() on a batch: one DDQN_OP_INFER per column (the kernel infers state[0] only).
-// - Double DQN only (no plain-DQN switch), Huber or MSE fixed at synthesis (C::huber_loss), SGD with
-//   momentum only (no Adam), no gradient clipping, batch size <= DDQN_MAX_BATCH (64) and the kernel's
-//   own n_in/n_actions.
-// - update_target(tau) maps to DDQN_OP_SOFT_UPDATE with phi = 1 - tau (the kernel's phi weighs the
-//   *target*: target <- phi target + (1 - phi) online), tau = 1 to DDQN_OP_SYNC_TARGET.
-// - serialize(): DDQN_OP_STORE_WEIGHTS exports the online weights only, and DDQN_OP_LOAD_WEIGHTS
-//   resets the target and the momentum, so a bit-exact resume needs the kernel to expose the target,
-//   the 28-bit masters and the momentum it keeps in BRAM (a kernel extension).
+// The two back ends: float_backend.hpp (Eigen, every option) and fixed_backend.hpp (the hls kernel
+// `ddqn_top` in C-simulation, trained through the accelerator's own operations). What the kernel
+// fixes, and the fixed back end therefore refuses by name: one scalar discount per batch (so n-step
+// returns cut short by a truncation, gamma^k with k < n, cannot share a batch with full ones), no
+// importance-sampling weights, Double DQN only, the loss chosen at synthesis, SGD with momentum, no
+// gradient clipping, batches of at most DDQN_MAX_BATCH (64), the kernel's own n_in / n_actions.
+// update_target(tau) maps to DDQN_OP_SOFT_UPDATE with phi = 1 - tau (the kernel's phi weighs the
+// target).
 #pragma once
 
 #include <Eigen/Core>
@@ -49,6 +39,9 @@ struct basic_transition_batch {
   vector discounts;  // gamma^n
   vector dones;      // 1 = terminated at s', 0 otherwise
   vector weights;    // importance-sampling weights; empty = all 1 (uniform replay)
+  // 1 = a demonstration (the reference driver's action): the large-margin loss of DQfD applies to it
+  // (train_options::margin_weight). Empty = no demonstrations in this batch.
+  std::vector<std::uint8_t> expert;
 
   std::size_t size() const { return actions.size(); }
   void resize(Eigen::Index n_inputs, Eigen::Index batch) {
@@ -77,12 +70,20 @@ struct train_options {
   td_loss loss = td_loss::huber;
   float learning_rate = 1e-3f;
   float max_grad_norm = 0.0f;  // clip the gradient's global L2 norm to this; 0 = no clipping
+  // DQfD's supervised large-margin loss on demonstrations (Hester et al. 2018, J_E), added to the TD
+  // loss: for each expert transition, margin_weight * (max_a [Q(s, a) + l(a_E, a)] - Q(s, a_E)) with
+  // l = margin for a != a_E and 0 for a_E, averaged over the batch like the TD loss. Its gradient is
+  // +margin_weight/B on the maximizing action and -margin_weight/B on a_E (none when they agree).
+  // margin_weight 0 = off. The kernel takes both in its hyper_t format: each below 2.
+  float margin = 0.8f;
+  float margin_weight = 0.0f;
 };
 
 struct train_report {
   float loss = 0;                // (weighted) mean loss of the batch, before the step
   float mean_abs_td = 0;         // mean |Q(s, a) - y|
   float mean_q_taken = 0;        // mean Q(s, a) of the taken actions, before the step
+  float margin_loss = 0;         // the large-margin term's share of `loss` (0 without expert transitions)
   std::vector<float> td_errors;  // Q(s, a) - y per transition (for prioritized replay)
 };
 
