@@ -262,3 +262,63 @@ TEST_CASE("gradient clipping scales the step to the global norm limit", "[rl]") 
   free.train(b, o, r);
   CHECK((free.online().params() - (w0 - g)).cwiseAbs().maxCoeff() < 1e-12);
 }
+
+TEST_CASE("the large-margin demonstration loss matches finite differences and its hand gradient", "[rl]") {
+  rl::ddqn_learner<double> L(small_config(5));
+  auto b = random_batch<double>(13, 12, 3, 3, false);
+  b.expert.assign(12, 0);
+  for (std::size_t i = 0; i < 12; i += 2) b.expert[i] = 1;
+  L.set_margin(0.8, 1.5);
+  Eigen::VectorXd y;
+  L.targets(b, rl::td_target::double_dqn, y);
+  const double with_margin = L.loss_and_gradient(b, y, rl::td_loss::huber);
+  const Eigen::VectorXd g = L.gradient();
+  Eigen::VectorXd& w = L.online().params();
+  double worst = 0;
+  for (Eigen::Index k = 0; k < w.size(); ++k) {
+    const double keep = w[k], h = 1e-6;
+    w[k] = keep + h;
+    const double up = L.loss_and_gradient(b, y, rl::td_loss::huber);
+    w[k] = keep - h;
+    const double down = L.loss_and_gradient(b, y, rl::td_loss::huber);
+    w[k] = keep;
+    worst = std::max(worst, std::abs((up - down) / (2 * h) - g[k]));
+  }
+  CHECK(worst < 1e-6);
+  // The margin term by hand: lambda / B * sum over experts of max_a [Q + l] - Q(a_E).
+  rl::mlp<double>::workspace ws;
+  const Eigen::MatrixXd q = L.online().forward(b.states, ws);
+  double expected = 0;
+  for (Eigen::Index i = 0; i < 12; i += 2) {
+    const auto a_e = static_cast<Eigen::Index>(b.actions[static_cast<std::size_t>(i)]);
+    double best = -1e300;
+    for (Eigen::Index k = 0; k < 3; ++k) best = std::max(best, q(k, i) + (k == a_e ? 0.0 : 0.8));
+    expected += best - q(a_e, i);
+  }
+  L.set_margin(0.8, 0.0);
+  const double without = L.loss_and_gradient(b, y, rl::td_loss::huber);
+  CHECK(with_margin - without == Approx(1.5 * expected / 12).epsilon(1e-12));
+}
+
+TEST_CASE("margin steps make the demonstrated action the greedy one", "[rl]") {
+  rl::float_backend fb(small_config(9));
+  auto b = random_batch<float>(17, 8, 3, 3, false);
+  b.expert.assign(8, 1);
+  b.dones.setOnes();  // y = r: the TD part alone does not care which action is greedy
+  rl::train_options o;
+  o.learning_rate = 0.01f;
+  o.margin_weight = 1.0f;
+  rl::train_report r;
+  for (int k = 0; k < 400; ++k) fb.train(b, o, r);
+  CHECK(r.margin_loss == 0.0f);  // every a_E now wins by the margin
+  rl::matrix_f q;
+  fb.q_values(b.states, q);
+  for (Eigen::Index i = 0; i < 8; ++i) {
+    Eigen::Index best = 0;
+    for (Eigen::Index k = 1; k < 3; ++k) best = q(k, i) > q(best, i) ? k : best;
+    CHECK(best == static_cast<Eigen::Index>(b.actions[static_cast<std::size_t>(i)]));
+  }
+  rl::train_options bad = o;
+  bad.margin = -1.0f;
+  CHECK_THROWS_AS(fb.train(b, bad, r), std::invalid_argument);
+}

@@ -96,13 +96,51 @@ class ddqn_learner {
     d_out_.setZero(q.rows(), n);
     for (Eigen::Index i = 0; i < n; ++i)
       d_out_(b.actions[static_cast<std::size_t>(i)], i) = per_grad_[i] * inv_n;
+    margin_loss_ = add_margin_loss(b, q, inv_n);
     online_.backward(b.states, ws_train_, d_out_, grad_);
-    return per_loss_.sum() * inv_n;
+    return per_loss_.sum() * inv_n + margin_loss_;
+  }
+
+  // The large-margin loss's parameters for loss_and_gradient (train() sets them from its options).
+  void set_margin(Scalar margin, Scalar weight) {
+    margin_ = margin;
+    margin_weight_ = weight;
+  }
+
+  // DQfD's large-margin loss on the expert transitions (train_options::margin_weight), added to d_out_:
+  // lambda (max_a [Q(s, a) + l(a_E, a)] - Q(s, a_E)) / B, gradient +lambda/B on the maximizing action
+  // and -lambda/B on a_E (ties to the lowest index, as the kernel's argmax). Returns its share of the loss.
+  Scalar add_margin_loss(const batch_type& b, const matrix& q, Scalar inv_n) {
+    if (b.expert.empty() || margin_weight_ == Scalar(0)) return Scalar(0);
+    Scalar sum = 0;
+    const Scalar g = margin_weight_ * inv_n;
+    for (Eigen::Index i = 0; i < q.cols(); ++i) {
+      if (b.expert[static_cast<std::size_t>(i)] == 0) continue;
+      const auto a_e = static_cast<Eigen::Index>(b.actions[static_cast<std::size_t>(i)]);
+      Eigen::Index best = 0;
+      Scalar best_v = q(0, i) + (a_e == 0 ? Scalar(0) : margin_);
+      for (Eigen::Index k = 1; k < q.rows(); ++k) {
+        const Scalar v = q(k, i) + (k == a_e ? Scalar(0) : margin_);
+        if (v > best_v) {
+          best_v = v;
+          best = k;
+        }
+      }
+      if (best == a_e) continue;
+      sum += best_v - q(a_e, i);
+      d_out_(best, i) += g;
+      d_out_(a_e, i) -= g;
+    }
+    return margin_weight_ * sum * inv_n;
   }
 
   // One training step; fills the report (its td_errors vector is reused, no allocation once sized).
   void train(const batch_type& b, const train_options& o, train_report& rep) {
     check_batch(b);
+    constexpr base::arg_check require{"cpsdrive::host::rl train options"};
+    require(std::isfinite(o.margin) && o.margin >= 0.0f && std::isfinite(o.margin_weight) && o.margin_weight >= 0.0f,
+            "margin and margin_weight must be finite and >= 0");
+    set_margin(Scalar(o.margin), Scalar(o.margin_weight));
     targets(b, o.target, y_);
     const Scalar loss = loss_and_gradient(b, y_, o.loss);
     if (o.max_grad_norm > 0) {
@@ -116,6 +154,7 @@ class ddqn_learner {
     rep.loss = static_cast<float>(loss);
     rep.mean_abs_td = static_cast<float>(td_.cwiseAbs().mean());
     rep.mean_q_taken = static_cast<float>(q_taken_.mean());
+    rep.margin_loss = static_cast<float>(margin_loss_);
     rep.td_errors.resize(n);
     for (std::size_t i = 0; i < n; ++i)
       rep.td_errors[i] = static_cast<float>(td_[static_cast<Eigen::Index>(i)]);
@@ -194,10 +233,12 @@ class ddqn_learner {
     require(b.rewards.size() == n && b.discounts.size() == n && b.dones.size() == n,
             "rewards, discounts and dones need one value per transition");
     require(b.weights.size() == 0 || b.weights.size() == n, "weights must be empty or one per transition");
+    require(b.expert.empty() || b.expert.size() == b.actions.size(), "expert must be empty or one per transition");
     for (const std::uint32_t a : b.actions) require(a < online_.n_outputs(), "action out of range");
   }
 
   net online_, target_;
+  Scalar margin_ = 0, margin_weight_ = 0, margin_loss_ = 0;
   optimizer<Scalar> opt_;
   typename net::workspace ws_query_, ws_train_, ws_next_online_, ws_next_target_;
   vector y_, next_value_, q_taken_, td_, per_loss_, per_grad_, grad_;
