@@ -33,8 +33,9 @@ struct eval_options {
   std::uint64_t seed_base = 1'000'000;  // far from the training seeds (0, 1, 2, ... per env stream)
   driving_task_options task;
   bool no_reference = false;
-  int q_episodes = 20;  // per weather, for the overestimation measure
-  double gamma = 0.99;  // its discount (the training's)
+  int q_episodes = 20;         // per weather, for the overestimation measure
+  double gamma = 0.99;         // its discount (the training's)
+  double reward_scale = 0.01;  // the training's: Q-values are in its scaled units
   std::string csv;
   bool quiet = false;
   bool json = false;
@@ -184,7 +185,7 @@ q_accuracy measure_q_accuracy(const eval_options& o, const std::vector<sim::weat
         backend.q_values(s, q);
         Eigen::Index a = 0;
         for (Eigen::Index j = 1; j < q.rows(); ++j) a = q(j, 0) > q(a, 0) ? j : a;
-        predicted.push_back(q(a, 0));
+        predicted.push_back(q(a, 0) / o.reward_scale);  // in the env's reward units
         const sim::step_result r = env.step(static_cast<int>(a));
         rewards.push_back(r.reward);
         obs = r.obs;
@@ -302,6 +303,8 @@ command_runner setup_eval(CLI::App& app) {
   opts.integer("--q-episodes", o->q_episodes, 0, 1'000'000, "N",
                "episodes per weather for predicted Q against the realized discounted return (0 = skip)");
   opts.real("--gamma", o->gamma, 0.0, 0.9999, "G", "discount of that return (the training's)");
+  opts.real("--reward-scale", o->reward_scale, 1e-6, 1e3, "S",
+            "the training's reward scale (Q is divided by it)");
   opts.text("--csv", o->csv, "FILE", "also write one row per episode (atomically)");
   opts.flag("--quiet", o->quiet, "no progress lines (on stderr)");
   opts.flag("--json", o->json, "print the metrics as one JSON document on stdout");

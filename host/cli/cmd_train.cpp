@@ -17,6 +17,7 @@
 #include "cli/json_output.hpp"
 #include "cli/rl_options.hpp"
 #include "cpsdrive/base/atomic_file.hpp"
+#include "cpsdrive/host/rl/demonstrations.hpp"
 #include "cpsdrive/host/rl/kernel_networks.hpp"
 #include "cpsdrive/host/rl/platoon_vector_env.hpp"
 #include "cpsdrive/host/rl/trainer.hpp"
@@ -52,6 +53,12 @@ struct train_cli {
   bool per = false;
   std::string loss = "huber";
   double clip = 10.0;
+  std::string demos;
+  std::uint64_t pretrain_steps = 0;
+  double demo_fraction = 0.25;
+  double reward_scale = 0.01;
+  double margin = 0.8;
+  double margin_weight = 1.0;
   std::string out = "train-out";
   bool quiet = false;
   bool json = false;
@@ -81,6 +88,11 @@ rl::trainer_config trainer_config_of(const train_cli& c, rl::backend_kind backen
   t.train.max_grad_norm = static_cast<float>(c.clip);
   t.learning_rate_end_fraction = c.lr_end_fraction;
   t.seed = c.seed;
+  t.reward_scale = c.reward_scale;
+  t.pretrain_steps = c.demos.empty() ? 0 : c.pretrain_steps;
+  t.demo_fraction = c.demos.empty() ? 0.0 : c.demo_fraction;
+  t.train.margin = static_cast<float>(c.margin);
+  t.train.margin_weight = c.demos.empty() ? 0.0f : static_cast<float>(c.margin_weight);
   t.progress_interval = std::max<std::uint64_t>(c.envs, c.steps / 200);
   if (backend == rl::backend_kind::fixed_kernel) {
     // What the kernel fixes (fixed_backend.hpp refuses anything else, by name).
@@ -132,6 +144,21 @@ int run_train(train_cli& c) {
   if (ec || !std::filesystem::is_directory(out))
     throw std::runtime_error("--out '" + c.out + "': cannot create the folder");
 
+  // Demonstrations into their own buffer (read and checked before any training starts).
+  std::unique_ptr<rl::replay_buffer> demo_buffer;
+  rl::trainer_config tc_run = tc;
+  if (!c.demos.empty()) {
+    const rl::demonstration_set set = rl::read_demonstrations(c.demos);
+    demo_buffer = std::make_unique<rl::replay_buffer>(
+        rl::replay_config{set.transitions(), rl::network_inputs(net.network), false, 0.6, 1e-6, c.seed + 7});
+    rl::fill_demonstration_buffer(set, env_config.actions, static_cast<float>(c.gamma),
+                                  static_cast<float>(c.reward_scale), *demo_buffer);
+    tc_run.demonstrations = demo_buffer.get();
+    if (!c.quiet) {
+      std::cerr << "train: " << set.transitions() << " demonstration steps from " << c.demos << ", "
+                << tc.pretrain_steps << " pre-training steps" << std::endl;
+    }
+  }
   std::unique_ptr<rl::q_backend> backend = rl::make_network(net);
   rl::platoon_vector_env env(env_config, c.envs, c.threads);
   std::ostringstream episodes_csv, progress_csv;
@@ -154,7 +181,7 @@ int run_train(train_cli& c) {
     if (!c.quiet) std::cerr << describe_progress(p, c.steps) << std::endl;
   };
   const auto started = std::chrono::steady_clock::now();
-  last = rl::train_dqn(*backend, env, tc, hooks);
+  last = rl::train_dqn(*backend, env, tc_run, hooks);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   double conversion_error = 0;
@@ -233,6 +260,17 @@ command_runner setup_train(CLI::App& app) {
   opts.flag("--per", c->per, "prioritized replay (proportional)");
   opts.choice("--loss", c->loss, {"huber", "mse"}, "L", "TD loss");
   opts.real("--clip", c->clip, 0.0, 1e9, "NORM", "clip the gradient's global norm (0 = off; float only)");
+  opts.real("--reward-scale", c->reward_scale, 1e-6, 1e3, "S",
+            "the learner's rewards are the env's x S: Q-values of a few units fit the kernel's formats");
+  opts.text("--demos", c->demos, "FILE",
+            "demonstrations (cpsdrive record): DQfD pre-training and a share of each batch");
+  opts.whole_number("--pretrain-steps", c->pretrain_steps, "N",
+                    "gradient steps on the demonstrations alone first");
+  opts.real("--demo-fraction", c->demo_fraction, 0.0, 0.99, "F",
+            "share of each minibatch from the demonstrations");
+  opts.real("--margin", c->margin, 0.0, 1.99, "M", "DQfD's margin l(a_E, a) for a != a_E");
+  opts.real("--margin-weight", c->margin_weight, 0.0, 1.99, "L",
+            "weight of the large-margin loss (0 = TD only)");
   opts.text("--out", c->out, "DIR", "output folder, created if missing");
   opts.flag("--quiet", c->quiet, "no progress lines (on stderr)");
   opts.flag("--json", c->json, "print the summary as one JSON document on stdout");

@@ -20,8 +20,6 @@ namespace cpsdrive::sim {
 
 namespace {
 
-constexpr double two_pi = 2.0 * std::numbers::pi;
-
 constexpr base::arg_check require{"cpsdrive::sim world"};
 
 // A box with its heading's cosine and sine, worked out once per test rather than once per axis.

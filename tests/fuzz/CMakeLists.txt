@@ -37,8 +37,10 @@ cpsdrive_add_fuzz_target(fuzz_candump_line LIBS cpsdrive_host_can)
 cpsdrive_add_fuzz_target(fuzz_track_text LIBS cpsdrive_sim_track)
 cpsdrive_add_fuzz_target(fuzz_can_rx LIBS cpsdrive_fw_messages)
 cpsdrive_add_fuzz_target(fuzz_weight_image LIBS cpsdrive_hls)
+cpsdrive_add_fuzz_target(fuzz_rl_states LIBS cpsdrive_host_rl_platoon cpsdrive_host_rl_fixed)
 
 # The generator of the seed files that come from project code (tracks, CAN frames, weight image).
 add_executable(fuzz_make_seeds make_seeds.cpp)
-target_link_libraries(fuzz_make_seeds PRIVATE cpsdrive_sim_track cpsdrive_fw_messages cpsdrive_hls)
+target_link_libraries(fuzz_make_seeds PRIVATE cpsdrive_sim_track cpsdrive_fw_messages cpsdrive_hls
+  cpsdrive_host_rl_platoon cpsdrive_host_rl_fixed)
 cpsdrive_warnings(fuzz_make_seeds)

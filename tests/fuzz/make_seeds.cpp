@@ -13,6 +13,10 @@
 #include "cpsdrive/fw/can_messages.h"
 #include "cpsdrive/hls/ddqn_top.hpp"
 #include "cpsdrive/hls/weight_image.hpp"
+#include "cpsdrive/host/rl/demonstrations.hpp"
+#include "cpsdrive/host/rl/fixed_backend.hpp"
+#include "cpsdrive/host/rl/float_backend.hpp"
+#include "cpsdrive/host/rl/platoon_vector_env.hpp"
 #include "cpsdrive/sim/track.hpp"
 
 namespace fs = std::filesystem;
@@ -76,10 +80,38 @@ int main(int argc, char** argv) {
   for (const std::uint8_t mode : {std::uint8_t{0}, std::uint8_t{1}}) {
     std::vector<std::uint8_t> bytes{mode};
     for (std::int32_t w : image) {
-      for (unsigned b = 0; b < 4; ++b) bytes.push_back(static_cast<std::uint8_t>(static_cast<std::uint32_t>(w) >> (8 * b)));
+      for (unsigned b = 0; b < 4; ++b)
+        bytes.push_back(static_cast<std::uint8_t>(static_cast<std::uint32_t>(w) >> (8 * b)));
     }
     write(root / "fuzz_weight_image" / (mode == 0 ? "zero_weights.img" : "zero_weights_resealed.img"), bytes);
   }
+  // The trainer's files and states (fuzz_rl_states): byte 0 the parser, bit 7 reseal.
+  namespace rl = cpsdrive::host::rl;
+  const auto state_seed = [&](std::uint8_t selector, const std::string& blob, const std::string& name) {
+    for (const std::uint8_t reseal : {std::uint8_t{0}, std::uint8_t{0x80}}) {
+      std::vector<std::uint8_t> bytes{static_cast<std::uint8_t>(selector | reseal)};
+      bytes.insert(bytes.end(), blob.begin(), blob.end());
+      write(root / "fuzz_rl_states" / (name + (reseal ? "_resealed" : "") + ".bin"), bytes);
+    }
+  };
+  cpsdrive::sim::env_config short_env;
+  short_env.world.max_episode_steps = 40;
+  short_env.world.traffic_cars = 2;
+  rl::record_options ro;
+  ro.steps = 30;
+  state_seed(0, rl::demonstrations_bytes(rl::record_demonstrations(short_env, ro)), "demonstrations");
+  rl::float_backend_config fc;
+  fc.n_inputs = 4;
+  fc.n_actions = 2;
+  fc.hidden = {8};
+  state_seed(1, rl::float_backend(fc).serialize(), "float_state");
+  state_seed(2, rl::fixed_backend<>().serialize(), "fixed_state");
+  rl::platoon_vector_env env(short_env, 1);
+  cpsdrive::host::rl::matrix_f obs;
+  env.reset({1}, obs);
+  rl::vector_step step;
+  for (int k = 0; k < 10; ++k) env.step({4}, step);
+  state_seed(3, env.save_state(), "env_state");
   std::printf("fuzz_make_seeds: wrote seeds under %s\n", root.string().c_str());
   return 0;
 }

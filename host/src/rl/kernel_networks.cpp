@@ -19,6 +19,9 @@ float_backend_config float_config(const network_options& o) {
   c.optimizer.kind = o.adam ? optimizer_kind::adam : optimizer_kind::sgd_momentum;
   c.optimizer.momentum = o.momentum;
   c.seed = o.seed;
+  // Train inside the accelerator's forward weight range, so the weight image holds this very network.
+  using w_t = typename C::w_t;
+  c.weight_limit = hls::from_raw_bits<w_t>((std::int64_t(1) << (w_t::width - 1)) - 1).to_double();
   return c;
 }
 

@@ -113,7 +113,20 @@ void platoon_vector_env::restore_state(const std::string& bytes) {
     for (const std::uint8_t a : t.actions) r.expect(a < sim::env_action_count, "an action outside 0..8");
   }
   r.finish();
-  // Replay every env's episode: the same seed and actions give the same world, bit for bit.
+  // Replay every env's episode: the same seed and actions give the same world, bit for bit. An episode
+  // that ends early is a bad state: the previous one is replayed back, so a refused state changes nothing.
+  try {
+    replay(tracks);
+  } catch (const std::runtime_error&) {
+    if (started_) replay(tracks_);
+    throw;
+  }
+  tracks_ = std::move(tracks);
+  finished_.clear();
+  started_ = true;
+}
+
+void platoon_vector_env::replay(std::vector<env_track>& tracks) {
   for (std::size_t i = 0; i < n_envs(); ++i) {
     sim::platoon_env& e = batch_.env(i);
     obs_[i] = e.reset(tracks[i].episode_seed);
@@ -129,9 +142,6 @@ void platoon_vector_env::restore_state(const std::string& bytes) {
     tracks[i].total_reward = total;
     tracks[i].speed_sum = speed;
   }
-  tracks_ = std::move(tracks);
-  finished_.clear();
-  started_ = true;
 }
 
 }  // namespace cpsdrive::host::rl

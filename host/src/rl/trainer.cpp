@@ -1,5 +1,6 @@
 #include "cpsdrive/host/rl/trainer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -44,6 +45,35 @@ void check(const trainer_config& c, const q_backend& b, const vector_env& env) {
   require(c.exploration_fraction >= 0 && c.exploration_fraction <= 1, "exploration_fraction", "in [0, 1]");
   require(b.n_inputs() == env.n_obs(), "the backend's n_inputs must equal the env's n_obs");
   require(b.n_actions() == env.n_actions(), "the backend's n_actions must equal the env's n_actions");
+  require(c.demo_fraction >= 0 && c.demo_fraction < 1, "demo_fraction", "in [0, 1)");
+  require(c.reward_scale > 0 && std::isfinite(c.reward_scale), "reward_scale", "> 0");
+  require(c.demonstrations == nullptr || c.demonstrations->config().n_inputs == env.n_obs(),
+          "the demonstrations must have the env's n_obs inputs");
+  require(c.demonstrations == nullptr || c.demonstrations->size() > 0,
+          "the demonstrations must not be empty");
+  require(c.demonstrations != nullptr || (c.pretrain_steps == 0 && c.demo_fraction == 0),
+          "pretrain_steps and demo_fraction need demonstrations");
+}
+
+// dst <- the columns of a then b (b's transitions flagged as expert); weights of b are 1.
+void concatenate(const transition_batch& a, const transition_batch& b, transition_batch& dst) {
+  const Eigen::Index na = a.states.cols(), nb = b.states.cols(), rows = a.states.rows();
+  dst.resize(rows, na + nb);
+  dst.states << a.states, b.states;
+  dst.next_states << a.next_states, b.next_states;
+  std::copy(a.actions.begin(), a.actions.end(), dst.actions.begin());
+  std::copy(b.actions.begin(), b.actions.end(), dst.actions.begin() + na);
+  dst.rewards << a.rewards, b.rewards;
+  dst.discounts << a.discounts, b.discounts;
+  dst.dones << a.dones, b.dones;
+  if (a.weights.size() != 0) {
+    dst.weights.resize(na + nb);
+    dst.weights << a.weights, vector_f::Ones(nb);
+  } else {
+    dst.weights.resize(0);
+  }
+  dst.expert.assign(static_cast<std::size_t>(na), 0);
+  dst.expert.resize(static_cast<std::size_t>(na + nb), 1);
 }
 
 }  // namespace
@@ -64,7 +94,11 @@ std::string trainer_config::describe() const {
     << "\nloss=" << (train.loss == td_loss::huber ? "huber" : "mse")
     << "\nlearning_rate=" << train.learning_rate
     << "\nlearning_rate_end_fraction=" << learning_rate_end_fraction
-    << "\nmax_grad_norm=" << train.max_grad_norm << "\nseed=" << seed << "\n";
+    << "\nmax_grad_norm=" << train.max_grad_norm << "\nmargin=" << train.margin
+    << "\nmargin_weight=" << train.margin_weight
+    << "\ndemonstrations=" << (demonstrations ? std::to_string(demonstrations->size()) : std::string("none"))
+    << "\nreward_scale=" << reward_scale << "\npretrain_steps=" << pretrain_steps
+    << "\ndemo_fraction=" << demo_fraction << "\nseed=" << seed << "\n";
   return o.str();
 }
 
@@ -99,6 +133,24 @@ train_progress train_dqn(q_backend& backend, vector_env& env, const trainer_conf
   train_report report;
 
   train_progress p;
+  // Pre-training on demonstrations alone (DQfD's first phase): the target follows its own clock.
+  transition_batch demo_batch, mixed;
+  std::vector<std::size_t> demo_indices;
+  for (std::uint64_t k = 0; k < c.pretrain_steps; ++k) {
+    c.demonstrations->sample(c.batch_size, 1.0, demo_batch, demo_indices);
+    demo_batch.expert.assign(demo_batch.actions.size(), 1);
+    backend.train(demo_batch, options, report);
+    ++p.pretrain_steps;
+    p.td_loss = report.loss;
+    p.q_mean = report.mean_q_taken;
+    // No env steps yet: the interval counts these gradient steps, whatever the clock.
+    if ((k + 1) % c.target_update_interval == 0) backend.update_target(static_cast<float>(c.tau));
+  }
+  const auto reward_scale = static_cast<float>(c.reward_scale);
+  const auto demo_count =
+      static_cast<std::size_t>(std::lround(c.demo_fraction * static_cast<double>(c.batch_size)));
+  const std::size_t own_count = c.batch_size - std::min(demo_count, c.batch_size - 1);
+  std::vector<float> own_td;
   const auto t0 = std::chrono::steady_clock::now();
   auto refresh = [&] {
     p.epsilon = epsilon(p.env_steps);
@@ -131,8 +183,8 @@ train_progress train_dqn(q_backend& backend, vector_env& env, const trainer_conf
       const auto col = static_cast<Eigen::Index>(i);
       const bool ended = step.terminated[i] != 0 || step.truncated[i] != 0;
       const float* next = ended ? step.final_obs.col(col).data() : step.obs.col(col).data();
-      assembler.push(i, obs.col(col).data(), actions[i], step.reward[col], next, step.terminated[i] != 0,
-                     step.truncated[i] != 0, buffer);
+      assembler.push(i, obs.col(col).data(), actions[i], reward_scale * step.reward[col], next,
+                     step.terminated[i] != 0, step.truncated[i] != 0, buffer);
       episode_return[i] += step.reward[col];
       if (ended) {
         recent.push_back(episode_return[i]);
@@ -150,9 +202,20 @@ train_progress train_dqn(q_backend& backend, vector_env& env, const trainer_conf
       const std::uint64_t rounds = crossings(before, p.env_steps, c.train_frequency);
       options.learning_rate = static_cast<float>(lr(p.env_steps));
       for (std::uint64_t r = 0; r < rounds * c.gradient_steps; ++r) {
-        buffer.sample(c.batch_size, beta(p.env_steps), batch, indices);
-        backend.train(batch, options, report);
-        buffer.update_priorities(indices, report.td_errors);
+        if (c.demonstrations != nullptr && demo_count > 0) {
+          // own_count of the agent's transitions, then the demonstrations' share.
+          buffer.sample(own_count, beta(p.env_steps), batch, indices);
+          c.demonstrations->sample(c.batch_size - own_count, 1.0, demo_batch, demo_indices);
+          concatenate(batch, demo_batch, mixed);
+          backend.train(mixed, options, report);
+          own_td.assign(report.td_errors.begin(),
+                        report.td_errors.begin() + static_cast<std::ptrdiff_t>(own_count));
+          buffer.update_priorities(indices, own_td);
+        } else {
+          buffer.sample(c.batch_size, beta(p.env_steps), batch, indices);
+          backend.train(batch, options, report);
+          buffer.update_priorities(indices, report.td_errors);
+        }
         ++p.gradient_steps;
         p.td_loss = report.loss;
         p.q_mean = report.mean_q_taken;

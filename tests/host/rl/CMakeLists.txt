@@ -28,3 +28,6 @@ cpsdrive_add_expected_failure(rl_cartpole_bad_seeds LABEL rl
 cpsdrive_add_expected_failure(rl_cartpole_bad_total LABEL rl
   REGEX "--total-timesteps: value '0' is not a positive integer"
   COMMAND $<TARGET_FILE:cpsdrive-rl-cartpole> --total-timesteps 0)
+
+# Demonstrations: recording, the file, the buffer, training with them.
+cpsdrive_add_catch_test(rl_demo_tests LABEL rl SOURCES test_demonstrations.cpp LIBS cpsdrive_host_rl_platoon)

@@ -26,6 +26,10 @@ struct float_backend_config {
   std::vector<unsigned> hidden{256, 256};  // hidden layer widths (ReLU)
   optimizer_config optimizer{};
   std::uint64_t seed = 0;  // weight initialisation (the target starts as a copy of the online net)
+  // > 0: every weight and bias is kept in [-weight_limit, weight_limit] after each step (projected
+  // gradient descent), so a network trained for the accelerator fits its fixed-point weight type
+  // (kernel_networks sets the kernel's range) and converts with no more than rounding error. 0 = off.
+  double weight_limit = 0.0;
 };
 
 template <class Scalar>
@@ -37,7 +41,10 @@ class ddqn_learner {
   using batch_type = basic_transition_batch<Scalar>;
 
   explicit ddqn_learner(const float_backend_config& c)
-      : online_(dims_of(c)), target_(dims_of(c)), opt_(c.optimizer, 0) {
+      : online_(dims_of(c)),
+        target_(dims_of(c)),
+        opt_(c.optimizer, 0),
+        weight_limit_(Scalar(c.weight_limit)) {
     online_.init(c.seed);
     target_.params() = online_.params();
     opt_ = optimizer<Scalar>(c.optimizer, online_.params().size());
@@ -138,7 +145,8 @@ class ddqn_learner {
   void train(const batch_type& b, const train_options& o, train_report& rep) {
     check_batch(b);
     constexpr base::arg_check require{"cpsdrive::host::rl train options"};
-    require(std::isfinite(o.margin) && o.margin >= 0.0f && std::isfinite(o.margin_weight) && o.margin_weight >= 0.0f,
+    require(std::isfinite(o.margin) && o.margin >= 0.0f && std::isfinite(o.margin_weight) &&
+                o.margin_weight >= 0.0f,
             "margin and margin_weight must be finite and >= 0");
     set_margin(Scalar(o.margin), Scalar(o.margin_weight));
     targets(b, o.target, y_);
@@ -150,6 +158,8 @@ class ddqn_learner {
       if (scale < Scalar(1)) grad_ *= scale;
     }
     opt_.step(online_.params(), grad_, Scalar(o.learning_rate));
+    if (weight_limit_ > Scalar(0))
+      online_.params() = online_.params().cwiseMax(-weight_limit_).cwiseMin(weight_limit_);
     const std::size_t n = b.size();
     rep.loss = static_cast<float>(loss);
     rep.mean_abs_td = static_cast<float>(td_.cwiseAbs().mean());
@@ -233,13 +243,15 @@ class ddqn_learner {
     require(b.rewards.size() == n && b.discounts.size() == n && b.dones.size() == n,
             "rewards, discounts and dones need one value per transition");
     require(b.weights.size() == 0 || b.weights.size() == n, "weights must be empty or one per transition");
-    require(b.expert.empty() || b.expert.size() == b.actions.size(), "expert must be empty or one per transition");
+    require(b.expert.empty() || b.expert.size() == b.actions.size(),
+            "expert must be empty or one per transition");
     for (const std::uint32_t a : b.actions) require(a < online_.n_outputs(), "action out of range");
   }
 
   net online_, target_;
   Scalar margin_ = 0, margin_weight_ = 0, margin_loss_ = 0;
   optimizer<Scalar> opt_;
+  Scalar weight_limit_ = 0;
   typename net::workspace ws_query_, ws_train_, ws_next_online_, ws_next_target_;
   vector y_, next_value_, q_taken_, td_, per_loss_, per_grad_, grad_;
   matrix d_out_;

@@ -60,6 +60,7 @@ class platoon_vector_env final : public vector_env {
     double total_reward = 0, speed_sum = 0;
   };
   void start_episode(std::size_t i, std::uint64_t seed);
+  void replay(std::vector<env_track>& tracks);  // each env to the end of its track's actions
   void write_obs(const sim::observation& o, matrix_f& m, Eigen::Index col) const;
 
   sim::platoon_env_batch batch_;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cpsdrive/host/rl/q_backend.hpp"
+#include "cpsdrive/host/rl/replay_buffer.hpp"
 #include "cpsdrive/host/rl/vector_env.hpp"
 
 namespace cpsdrive::host::rl {
@@ -44,6 +45,16 @@ struct trainer_config {
   train_options train{td_target::double_dqn, td_loss::huber, 2.3e-3f, 10.0f};  // lr 2.3e-3, clip 10
   // lr falls linearly to this fraction of train.learning_rate over total_timesteps (1 = constant, as RL-Zoo).
   double learning_rate_end_fraction = 1.0;
+  // The rewards the learner sees are the env's times this (the returns reported stay the env's): it sets
+  // the scale of the Q-values, which must fit the kernel's fixed-point formats (docs/training.md).
+  double reward_scale = 1.0;
+  // Demonstrations (DQfD, Hester et al. 2018): expert transitions (transition_batch::expert = 1, so the
+  // large-margin loss of train.margin_weight applies) from a buffer filled by fill_demonstration_buffer.
+  // First pretrain_steps gradient steps on demonstrations alone, then demo_fraction of every minibatch
+  // comes from them. Not owned; nullptr = none.
+  replay_buffer* demonstrations = nullptr;
+  std::uint64_t pretrain_steps = 0;
+  double demo_fraction = 0.0;               // [0, 1)
   std::uint64_t seed = 0;                   // env, exploration and replay streams (the backend has its own)
   std::uint64_t progress_interval = 10000;  // env steps between progress reports (0 = none)
   std::uint64_t eval_interval = 0;          // env steps between on_eval calls (0 = none)
@@ -52,6 +63,7 @@ struct trainer_config {
 };
 
 struct train_progress {
+  std::uint64_t pretrain_steps = 0;  // gradient steps on demonstrations alone, before env_steps began
   std::uint64_t env_steps = 0;
   std::uint64_t gradient_steps = 0;
   std::uint64_t episodes = 0;
