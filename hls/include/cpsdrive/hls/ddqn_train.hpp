@@ -126,9 +126,10 @@ typename C::hyper_t reciprocal_of_count(uint32_t n) {
 
 // SGD with momentum on the master weights: v <- mu v + g; theta <- theta - lr v; then the
 // forward copy is rounded from the new master.
+// This is the loop the accelerator runs; sgd_momentum_step (below) is what callers use.
 template <class C>
-void sgd_momentum_step(ddqn_core<C>& core, const qnet_tensor<C, typename C::grad_t>& grads,
-                       const ddqn_hyper<C>& h) {
+void sgd_momentum_step_plain(ddqn_core<C>& core, const qnet_tensor<C, typename C::grad_t>& grads,
+                             const ddqn_hyper<C>& h) {
   using vel_t = typename C::vel_t;
   using master_t = typename C::master_t;
   using w_t = typename C::w_t;
@@ -138,10 +139,26 @@ void sgd_momentum_step(ddqn_core<C>& core, const qnet_tensor<C, typename C::grad
   for_each_pair(core.online, core.online_master, [](w_t& w, const master_t& m) { w = m; });
 }
 
+// SGD with momentum (see sgd_momentum_step_plain). In C-simulation with the native type and
+// the default formats, the same bits come from raw-integer loops (csim_fast.hpp).
+template <class C>
+void sgd_momentum_step(ddqn_core<C>& core, const qnet_tensor<C, typename C::grad_t>& grads,
+                       const ddqn_hyper<C>& h) {
+#if CPSDRIVE_HLS_CSIM_FAST
+  if constexpr (csim_fast::update_fast_ok<C>()) {
+    csim_fast::sgd_layer<C, 0>(core.velocity, grads, core.online_master, core.online, h.momentum.raw(),
+                               h.lr.raw());
+    return;
+  }
+#endif
+  sgd_momentum_step_plain(core, grads, h);
+}
+
 // The soft target update of the paper's Algorithm 1: target <- phi target + (1 - phi) online
 // (on the masters; the target's forward copy is rounded from its new master).
+// This is the loop the accelerator runs; ddqn_soft_update (below) is what callers use.
 template <class C>
-void ddqn_soft_update(ddqn_core<C>& core, const typename C::hyper_t& phi) {
+void ddqn_soft_update_plain(ddqn_core<C>& core, const typename C::hyper_t& phi) {
   using master_t = typename C::master_t;
   using w_t = typename C::w_t;
   using hyper_t = typename C::hyper_t;
@@ -150,6 +167,22 @@ void ddqn_soft_update(ddqn_core<C>& core, const typename C::hyper_t& phi) {
     t = phi * t + one_minus_phi * o;  // both products exact, quantized once
   });
   for_each_pair(core.target, core.target_master, [](w_t& w, const master_t& m) { w = m; });
+}
+
+// The soft target update (see ddqn_soft_update_plain). In C-simulation with the native type
+// and the default formats, the same bits come from raw-integer loops (csim_fast.hpp).
+template <class C>
+void ddqn_soft_update(ddqn_core<C>& core, const typename C::hyper_t& phi) {
+#if CPSDRIVE_HLS_CSIM_FAST
+  if constexpr (csim_fast::update_fast_ok<C>()) {
+    using hyper_t = typename C::hyper_t;
+    const hyper_t one_minus_phi = hyper_t(1) - phi;
+    csim_fast::soft_layer<C, 0>(core.target_master, core.online_master, core.target, phi.raw(),
+                                one_minus_phi.raw());
+    return;
+  }
+#endif
+  ddqn_soft_update_plain(core, phi);
 }
 
 // The batch-mean gradient of the TD loss with respect to the online weights (the targets y

@@ -9,6 +9,7 @@
 // products per row; the weight rows are partitioned to feed them in one cycle.
 #pragma once
 
+#include "cpsdrive/hls/csim_fast.hpp"
 #include "cpsdrive/hls/qnet_config.hpp"
 #include "cpsdrive/hls/qnet_storage.hpp"
 
@@ -50,8 +51,9 @@ ForwardRows:
 //   (which produced x); dout: dL/d(output), the activation's derivative already applied;
 //   g: gradient accumulators (+=); din: dL/d(input) times the ReLU derivative of the layer
 //   below (only computed for L > 0: the network input needs no error signal).
+// This is the loop the accelerator runs; dense_backward (below) is what callers use.
 template <class C, unsigned L>
-void dense_backward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1]>& p,
+void dense_backward_plain(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1]>& p,
                     const typename layer_dims<C, L>::in_t x[C::dims[L]], const bool x_active[C::dims[L]],
                     const typename C::delta_t dout[C::dims[L + 1]],
                     layer_tensor<typename C::grad_t, C::dims[L], C::dims[L + 1]>& g,
@@ -81,6 +83,23 @@ GradRows:
     (void)x_active;
     (void)din;
   }
+}
+
+// Back-propagation through layer L (see dense_backward_plain). In C-simulation with the native
+// type and the default formats, the same bits come from raw-integer loops (csim_fast.hpp).
+template <class C, unsigned L>
+void dense_backward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1]>& p,
+                    const typename layer_dims<C, L>::in_t x[C::dims[L]], const bool x_active[C::dims[L]],
+                    const typename C::delta_t dout[C::dims[L + 1]],
+                    layer_tensor<typename C::grad_t, C::dims[L], C::dims[L + 1]>& g,
+                    typename C::delta_t din[C::dims[L]]) {
+#if CPSDRIVE_HLS_CSIM_FAST
+  if constexpr (csim_fast::backward_fast_ok<C, L>()) {
+    csim_fast::dense_backward<C, L>(p, x, x_active, dout, g, din);
+    return;
+  }
+#endif
+  dense_backward_plain<C, L>(p, x, x_active, dout, g, din);
 }
 
 }  // namespace cpsdrive::hls
