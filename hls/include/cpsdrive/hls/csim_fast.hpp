@@ -70,6 +70,50 @@ inline int64_t saturate(int64_t q) {
 }
 
 // ---------------------------------------------------------------------------------------
+// Forward pass of one dense layer (dense.hpp, dense_forward_plain).
+//
+// Formats: x fixed<16,6> (10 fraction bits), w fixed<16,3> (13), acc fixed<32,9> TRN/WRAP
+// (23 = 13 + 10, so every product is exact in acc's LSBs and acc_t += w * x is a 32-bit
+// addition modulo 2^32); the bias converts exactly, shifted left by 10 (it fits 26 bits).
+// A 16 x 16-bit product fits 31 bits, so it is formed in int32 and summed in uint32 (the
+// modular sum, and g++ turns the loop into packed 16-bit multiply-adds).
+//   hidden: y = RND_CONV drops 13 bits of max(acc, 0), SAT clamps to 16 bits (act fixed<16,6>);
+//   output: y = RND_CONV drops 3 bits of acc, SAT to 32 bits (q fixed<32,12>, 20 fraction bits).
+template <class C, unsigned L>
+constexpr bool forward_fast_ok() {
+  using D = layer_dims<C, L>;
+  return is_rnd_sat<typename D::in_t, 16, 6> && is_rnd_sat<typename C::w_t, 16, 3> &&
+         is_format<typename C::acc_t, 32, 9, AP_TRN, AP_WRAP>::value &&
+         (D::is_output ? is_rnd_sat<typename D::out_t, 32, 12> : is_rnd_sat<typename D::out_t, 16, 6>);
+}
+
+template <class C, unsigned L>
+void dense_forward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1]>& p,
+                   const typename layer_dims<C, L>::in_t x[C::dims[L]],
+                   typename layer_dims<C, L>::out_t y[C::dims[L + 1]], bool active[C::dims[L + 1]]) {
+  using D = layer_dims<C, L>;
+  using out_t = typename D::out_t;
+  constexpr unsigned n_in = D::n_in, n_out = D::n_out;
+  int16_t xr[n_in];
+  for (unsigned i = 0; i < n_in; ++i) xr[i] = x[i].raw();
+  for (unsigned o = 0; o < n_out; ++o) {
+    const typename C::w_t* wr = p.w[o];
+    uint32_t acc = static_cast<uint32_t>(int32_t(p.b[o].raw()) * 1024);
+    // Not unrolled before vectorization: g++ 12 would otherwise vectorize across rows, with
+    // shuffles, instead of along the row with packed multiply-adds.
+#pragma GCC unroll 1
+    for (unsigned i = 0; i < n_in; ++i) acc += static_cast<uint32_t>(int32_t(wr[i].raw()) * int32_t(xr[i]));
+    const int32_t a = static_cast<int32_t>(acc);
+    active[o] = a > 0;
+    if constexpr (D::is_output) {
+      y[o] = raw_value<out_t>(saturate<32>(rne_shift<3>(a)));
+    } else {
+      y[o] = raw_value<out_t>(saturate<16>(rne_shift<13>(a > 0 ? a : 0)));
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------
 // Back-propagation through one dense layer (dense.hpp, dense_backward_plain).
 //
 // Formats: x fixed<16,6> (10 fraction bits), delta fixed<32,12> (20), grad fixed<40,12>

@@ -15,8 +15,9 @@
 
 namespace cpsdrive::hls {
 
+// This is the loop the accelerator runs; dense_forward (below) is what callers use.
 template <class C, unsigned L>
-void dense_forward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1]>& p,
+void dense_forward_plain(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1]>& p,
                    const typename layer_dims<C, L>::in_t x[C::dims[L]],
                    typename layer_dims<C, L>::out_t y[C::dims[L + 1]], bool active[C::dims[L + 1]]) {
   using D = layer_dims<C, L>;
@@ -44,6 +45,21 @@ ForwardRows:
       y[o] = relu;
     }
   }
+}
+
+// Forward pass of layer L (see dense_forward_plain). In C-simulation with the native type and
+// the default formats, the same bits come from raw-integer loops (csim_fast.hpp).
+template <class C, unsigned L>
+void dense_forward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1]>& p,
+                   const typename layer_dims<C, L>::in_t x[C::dims[L]],
+                   typename layer_dims<C, L>::out_t y[C::dims[L + 1]], bool active[C::dims[L + 1]]) {
+#if CPSDRIVE_HLS_CSIM_FAST
+  if constexpr (csim_fast::forward_fast_ok<C, L>()) {
+    csim_fast::dense_forward<C, L>(p, x, y, active);
+    return;
+  }
+#endif
+  dense_forward_plain<C, L>(p, x, y, active);
 }
 
 // Back-propagation through layer L for one sample.
