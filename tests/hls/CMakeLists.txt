@@ -80,6 +80,9 @@ cpsdrive_add_catch_test(hls_kernel_tests LABEL hls
           test_fpga_estimate.cpp test_train_convergence.cpp
   LIBS cpsdrive_golden cpsdrive_hls_tools)
 
+# The C-simulation fast paths (hls/include/cpsdrive/hls/csim_fast.hpp) against the plain loops.
+cpsdrive_add_catch_test(hls_csim_fast_tests LABEL hls SOURCES test_csim_fast.cpp LIBS cpsdrive_golden)
+
 cpsdrive_add_program_test(csim_testbench LABEL hls COMMAND $<TARGET_FILE:cpsdrive-hls-csim> --states 10000)
 cpsdrive_add_expected_failure(csim_testbench_fails_on_perturbed_golden LABEL hls
   REGEX "\\[FAIL\\] forward: max \\|Q - Q_float\\|"

@@ -44,6 +44,17 @@ struct is_format<native_fixed<W, I, Q, O, 0, true>, W, I, Q, O> {
 template <class T, int W, int I>
 inline constexpr bool is_rnd_sat = is_format<T, W, I, AP_RND_CONV, AP_SAT>::value;
 
+// A configuration may opt out with `static constexpr bool csim_plain = true;` (the tests use
+// this to run the plain loops on the default formats and compare).
+template <class C>
+constexpr bool enabled() {
+  if constexpr (requires { C::csim_plain; }) {
+    return !C::csim_plain;
+  } else {
+    return true;
+  }
+}
+
 // The value of type T whose raw word is r (r already in T's range).
 template <class T>
 inline T raw_value(int64_t r) {
@@ -82,7 +93,7 @@ inline int64_t saturate(int64_t q) {
 template <class C, unsigned L>
 constexpr bool forward_fast_ok() {
   using D = layer_dims<C, L>;
-  return is_rnd_sat<typename D::in_t, 16, 6> && is_rnd_sat<typename C::w_t, 16, 3> &&
+  return enabled<C>() && is_rnd_sat<typename D::in_t, 16, 6> && is_rnd_sat<typename C::w_t, 16, 3> &&
          is_format<typename C::acc_t, 32, 9, AP_TRN, AP_WRAP>::value &&
          (D::is_output ? is_rnd_sat<typename D::out_t, 32, 12> : is_rnd_sat<typename D::out_t, 16, 6>);
 }
@@ -129,7 +140,7 @@ void dense_forward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1
 template <class C, unsigned L>
 constexpr bool backward_fast_ok() {
   using D = layer_dims<C, L>;
-  return is_rnd_sat<typename D::in_t, 16, 6> && is_rnd_sat<typename C::delta_t, 32, 12> &&
+  return enabled<C>() && is_rnd_sat<typename D::in_t, 16, 6> && is_rnd_sat<typename C::delta_t, 32, 12> &&
          is_rnd_sat<typename C::grad_t, 40, 12> && is_rnd_sat<typename C::w_t, 16, 3> &&
          is_format<typename C::bacc_t, 64, 31, AP_TRN, AP_WRAP>::value && D::n_out <= 65536u;
 }
@@ -193,7 +204,7 @@ void dense_backward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 
 //                    sum too; RND_CONV drops 30 bits, SAT clamps to 28.
 template <class C>
 constexpr bool update_fast_ok() {
-  return is_rnd_sat<typename C::hyper_t, 32, 2> && is_rnd_sat<typename C::vel_t, 32, 8> &&
+  return enabled<C>() && is_rnd_sat<typename C::hyper_t, 32, 2> && is_rnd_sat<typename C::vel_t, 32, 8> &&
          is_rnd_sat<typename C::master_t, 28, 4> && is_rnd_sat<typename C::grad_t, 40, 12> &&
          is_rnd_sat<typename C::w_t, 16, 3>;
 }
@@ -248,8 +259,8 @@ void sgd_layer(qnet_tensor<C, typename C::vel_t>& vel, const qnet_tensor<C, type
 
 template <class C, unsigned L>
 void soft_layer(qnet_tensor<C, typename C::master_t>& target_master,
-                const qnet_tensor<C, typename C::master_t>& online_master, qnet_tensor<C, typename C::w_t>& target,
-                int64_t phi, int64_t one_minus_phi) {
+                const qnet_tensor<C, typename C::master_t>& online_master,
+                qnet_tensor<C, typename C::w_t>& target, int64_t phi, int64_t one_minus_phi) {
   using master_t = typename C::master_t;
   using w_t = typename C::w_t;
   auto& t = layer<L>(target_master);
@@ -268,7 +279,8 @@ void soft_layer(qnet_tensor<C, typename C::master_t>& target_master,
     t.b[o] = raw_value<master_t>(nt);
     w.b[o] = raw_value<w_t>(forward_copy_raw(nt));
   }
-  if constexpr (L + 1 < C::n_layers) soft_layer<C, L + 1>(target_master, online_master, target, phi, one_minus_phi);
+  if constexpr (L + 1 < C::n_layers)
+    soft_layer<C, L + 1>(target_master, online_master, target, phi, one_minus_phi);
 }
 
 }  // namespace cpsdrive::hls::csim_fast

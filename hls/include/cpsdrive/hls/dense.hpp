@@ -18,8 +18,8 @@ namespace cpsdrive::hls {
 // This is the loop the accelerator runs; dense_forward (below) is what callers use.
 template <class C, unsigned L>
 void dense_forward_plain(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1]>& p,
-                   const typename layer_dims<C, L>::in_t x[C::dims[L]],
-                   typename layer_dims<C, L>::out_t y[C::dims[L + 1]], bool active[C::dims[L + 1]]) {
+                         const typename layer_dims<C, L>::in_t x[C::dims[L]],
+                         typename layer_dims<C, L>::out_t y[C::dims[L + 1]], bool active[C::dims[L + 1]]) {
   using D = layer_dims<C, L>;
   using acc_t = typename C::acc_t;
   constexpr unsigned reuse = C::reuse;
@@ -70,10 +70,10 @@ void dense_forward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1
 // This is the loop the accelerator runs; dense_backward (below) is what callers use.
 template <class C, unsigned L>
 void dense_backward_plain(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1]>& p,
-                    const typename layer_dims<C, L>::in_t x[C::dims[L]], const bool x_active[C::dims[L]],
-                    const typename C::delta_t dout[C::dims[L + 1]],
-                    layer_tensor<typename C::grad_t, C::dims[L], C::dims[L + 1]>& g,
-                    typename C::delta_t din[C::dims[L]]) {
+                          const typename layer_dims<C, L>::in_t x[C::dims[L]],
+                          const bool x_active[C::dims[L]], const typename C::delta_t dout[C::dims[L + 1]],
+                          layer_tensor<typename C::grad_t, C::dims[L], C::dims[L + 1]>& g,
+                          typename C::delta_t din[C::dims[L]]) {
   using D = layer_dims<C, L>;
   using delta_t = typename C::delta_t;
   using bacc_t = typename C::bacc_t;
