@@ -4,7 +4,9 @@
 // element by element, and over whole training runs. Each test also counts the ties and
 // saturations it produced, so a generator that stopped reaching them would fail.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 #include <vector>
 
@@ -422,6 +424,59 @@ TEST_CASE("fast paths on a small network give the plain loops' bits", "[hls][csi
     REQUIRE(words(fast.target_master) == words(plain.target_master));
     REQUIRE(words(fast.velocity) == words(plain.velocity));
   }
+}
+
+TEST_CASE("fast float to input conversion gives the general conversion's bits", "[hls][csim_fast]") {
+  // golden::quantize_state's conversion of finite features (every finite float was compared once,
+  // by a throw-away program: 4,278,190,080 floats, no difference; here a sample and the corners).
+  using in_t = C::in_t;
+  using r_t = hls::fixed<24, 10, hls::AP_RND_CONV, hls::AP_SAT>;
+  const float lsb = 1.0f / 1024;
+  std::vector<float> xs = {0.0f,
+                           -0.0f,
+                           lsb / 2,
+                           -lsb / 2,
+                           1.5f * lsb,
+                           -1.5f * lsb,
+                           2.5f * lsb,
+                           -2.5f * lsb,
+                           lsb / 2 + lsb / 4096,
+                           31.999f,
+                           31.9995117f,
+                           31.99951171875f,
+                           32.0f,
+                           -32.0f,
+                           -32.0004883f,
+                           -32.00048828125f,
+                           1e30f,
+                           -1e30f,
+                           1e-45f,
+                           -1e-45f,
+                           1.17549435e-38f,
+                           0.3f,
+                           -0.7f,
+                           3.4028235e38f,
+                           -3.4028235e38f};
+  golden::splitmix64 rng(51);
+  for (unsigned n = 0; n < 200000; ++n) {
+    const auto bits = static_cast<std::uint32_t>(rng.next() >> 32);
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    if (std::isfinite(f)) xs.push_back(f);
+    xs.push_back(static_cast<float>(rng.next_uniform(-40.0, 40.0)));
+    xs.push_back(static_cast<float>(static_cast<int>(rng.next_below(80000)) - 40000) * (lsb / 2));  // ties
+  }
+  for (const float f : xs) {
+    REQUIRE(hls::to_raw_bits(golden::quantize_finite_float<in_t>(f)) ==
+            hls::to_raw_bits(in_t(static_cast<double>(f))));
+    REQUIRE(hls::to_raw_bits(golden::quantize_finite_float<r_t>(f)) ==
+            hls::to_raw_bits(r_t(static_cast<double>(f))));
+  }
+  CHECK(hls::to_raw_bits(golden::quantize_finite_float<in_t>(1.5f * lsb)) == 2);  // tie to even, up
+  CHECK(hls::to_raw_bits(golden::quantize_finite_float<in_t>(2.5f * lsb)) == 2);  // tie to even, down
+  CHECK(hls::to_raw_bits(golden::quantize_finite_float<in_t>(-2.5f * lsb)) == -2);
+  CHECK(hls::to_raw_bits(golden::quantize_finite_float<in_t>(40.0f)) == 32767);  // saturates
+  CHECK(hls::to_raw_bits(golden::quantize_finite_float<in_t>(-40.0f)) == -32768);
 }
 
 #endif  // CPSDRIVE_HLS_CSIM_FAST

@@ -88,6 +88,34 @@ T smallest() {
   return hls::from_raw_bits<T>(-static_cast<std::int64_t>(std::uint64_t(1) << (T::width - 1)));
 }
 
+// A finite float converted to a signed RND_CONV / SAT fixed-point type of at most 32 bits, with
+// the bits of T(double(f)) but without the general conversion's frexp / ldexp: v = f * 2^F is
+// exact in a double (a float's 24-bit significand, F <= 60 fraction bits), values at or beyond
+// the range saturate, and inside it v = t + fr with t = trunc(v) and fr exact, so the rounding
+// to nearest, ties to even, is decided by comparing fr with +-0.5.
+template <class T>
+T quantize_finite_float(float f) {
+#if CPSDRIVE_HLS_CSIM_FAST
+  constexpr int frac = T::width - T::iwidth;
+  if constexpr (hls::csim_fast::is_format<T, T::width, T::iwidth, hls::AP_RND_CONV, hls::AP_SAT>::value &&
+                T::width <= 32 && frac >= 0 && frac <= 60) {
+    const double v = static_cast<double>(f) * static_cast<double>(std::int64_t(1) << frac);
+    constexpr double hi = static_cast<double>((std::int64_t(1) << (T::width - 1)) - 1);
+    constexpr double lo = -hi - 1.0;
+    if (v >= hi) return hls::from_raw_bits<T>(static_cast<std::int64_t>(hi));
+    if (v <= lo) return hls::from_raw_bits<T>(static_cast<std::int64_t>(lo));
+    const auto t = static_cast<std::int64_t>(v);   // toward zero, exact: |v| < 2^31
+    const double fr = v - static_cast<double>(t);  // exact: the fraction bits of v
+    // floor(v) and whether the dropped part (fr, or fr + 1 below a negative t) rounds it up.
+    const std::int64_t q = fr >= 0.0 ? t : t - 1;
+    const bool odd = (q & 1) != 0;
+    const bool up = fr >= 0.0 ? (fr > 0.5 || (fr == 0.5 && odd)) : (fr > -0.5 || (fr == -0.5 && odd));
+    return hls::from_raw_bits<T>(up ? q + 1 : q);
+  }
+#endif
+  return T(static_cast<double>(f));
+}
+
 // A float state quantized to the kernel's input type. Non-finite features are defined:
 // NaN becomes 0 and +-inf saturates (the input type saturates); returns how many features
 // were not finite, so callers can flag a faulty sensor instead of acting on garbage.
@@ -102,7 +130,7 @@ unsigned quantize_state(const float* x, typename C::in_t out[C::dims[0]]) {
       out[i] = x[i] > 0 ? largest<typename C::in_t>() : smallest<typename C::in_t>();
       ++n_bad;
     } else {
-      out[i] = static_cast<double>(x[i]);
+      out[i] = quantize_finite_float<typename C::in_t>(x[i]);
     }
   }
   return n_bad;
