@@ -72,12 +72,14 @@ inline int64_t rne_shift(int64_t s) {
   return (s + ((int64_t(1) << (K - 1)) - 1) + ((s >> K) & 1)) >> K;
 }
 
-// AP_SAT into a signed W-bit word.
+// AP_SAT into a signed W-bit word. One unsigned comparison finds both overflows; they are rare
+// in training, so the branch is predicted and the common path costs two instructions.
 template <int W>
 inline int64_t saturate(int64_t q) {
   constexpr int64_t hi = (int64_t(1) << (W - 1)) - 1;
   constexpr int64_t lo = -hi - 1;
-  return q > hi ? hi : (q < lo ? lo : q);
+  if (__builtin_expect(static_cast<uint64_t>(q - lo) > static_cast<uint64_t>(hi - lo), 0)) return q < lo ? lo : hi;
+  return q;
 }
 
 // ---------------------------------------------------------------------------------------
