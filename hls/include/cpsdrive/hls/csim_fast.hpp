@@ -135,8 +135,9 @@ void dense_forward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 1
 //   g.w += d * x : the product is exact at 30 fraction bits (48 bits), the sum with g * 2^2
 //                  too (49 bits), then RND_CONV drops 2 bits and SAT clamps to 40 bits.
 //   din = sum_o w * d : every product is exact at 33 fraction bits = bacc's, summed modulo
-//                  2^64 (no term exceeds 2^46, so for n_out <= 2^16 no wrap can occur and the
-//                  order does not matter); RND_CONV drops 13 bits, SAT clamps to 32 bits.
+//                  2^64; no term exceeds 2^46 in magnitude, so for n_out <= 64 the sum stays
+//                  below 2^52, nothing wraps and the order does not matter (and a double holds
+//                  every partial sum exactly); RND_CONV drops 13 bits, SAT clamps to 32 bits.
 // A row whose delta is 0 is skipped: the plain loop adds 0 to each accumulator there, which
 // converts back to the same value, and a zero product adds nothing to an exact sum.
 template <class C, unsigned L>
@@ -144,7 +145,7 @@ constexpr bool backward_fast_ok() {
   using D = layer_dims<C, L>;
   return enabled<C>() && is_rnd_sat<typename D::in_t, 16, 6> && is_rnd_sat<typename C::delta_t, 32, 12> &&
          is_rnd_sat<typename C::grad_t, 40, 12> && is_rnd_sat<typename C::w_t, 16, 3> &&
-         is_format<typename C::bacc_t, 64, 31, AP_TRN, AP_WRAP>::value && D::n_out <= 65536u;
+         is_format<typename C::bacc_t, 64, 31, AP_TRN, AP_WRAP>::value && D::n_out <= 64u;
 }
 
 template <class C, unsigned L>
@@ -169,13 +170,17 @@ void dense_backward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 
     }
   }
   if constexpr (L > 0) {
-    uint64_t sum[n_in];
-    for (unsigned i = 0; i < n_in; ++i) sum[i] = 0;
+    // Summed in doubles, exactly: each product is an integer below 2^47 and the sum of at most
+    // 64 of them stays below 2^53, so no addition rounds (whatever the rounding mode), and the
+    // loop is packed at the baseline ISA, which has no 64-bit integer multiply.
+    double sum[n_in];
+    for (unsigned i = 0; i < n_in; ++i) sum[i] = 0.0;
     for (unsigned o = 0; o < n_out; ++o) {
       const int64_t d = dout[o].raw();
       if (d == 0) continue;
+      const double dd = static_cast<double>(d);
       const typename C::w_t* wr = p.w[o];
-      for (unsigned i = 0; i < n_in; ++i) sum[i] += static_cast<uint64_t>(wr[i].raw() * d);
+      for (unsigned i = 0; i < n_in; ++i) sum[i] += static_cast<double>(wr[i].raw()) * dd;
     }
     for (unsigned i = 0; i < n_in; ++i) {
       const int64_t q = saturate<32>(rne_shift<13>(static_cast<int64_t>(sum[i])));
