@@ -78,7 +78,8 @@ template <int W>
 inline int64_t saturate(int64_t q) {
   constexpr int64_t hi = (int64_t(1) << (W - 1)) - 1;
   constexpr int64_t lo = -hi - 1;
-  if (__builtin_expect(static_cast<uint64_t>(q - lo) > static_cast<uint64_t>(hi - lo), 0)) return q < lo ? lo : hi;
+  if (__builtin_expect(static_cast<uint64_t>(q - lo) > static_cast<uint64_t>(hi - lo), 0))
+    return q < lo ? lo : hi;
   return q;
 }
 

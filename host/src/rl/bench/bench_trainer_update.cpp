@@ -1,5 +1,5 @@
-// bench_trainer_update.cpp - the trainer's whole update on the kernel's network (16-32-32-9), batch 32
-// and 64, for both back ends, the figures that hls/bench/torch_ratios.py sets against PyTorch's:
+// bench_trainer_update.cpp - the trainer's whole update on the kernel's network (16-32-32-9), batch 1,
+// 32 and 64, for both back ends, the figures that hls/bench/torch_ratios.py sets against PyTorch's:
 //   BM_trainer_update_float/B   float back end: Double-DQN target, Huber, backward, Adam, soft update
 //   BM_trainer_update_fixed/B   fixed back end: the kernel's TRAIN operation (SGD momentum) and its
 //                               SOFT_UPDATE operation, inputs quantized on the way in
@@ -66,6 +66,6 @@ void BM_trainer_update_fixed(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_trainer_update_float)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_trainer_update_fixed)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_trainer_update_float)->Arg(1)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_trainer_update_fixed)->Arg(1)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
