@@ -1,7 +1,8 @@
-// cpsdrive/hls/csim_fast.hpp - C-simulation-only raw-integer versions of the training loops.
+// cpsdrive/hls/csim_fast.hpp - C-simulation-only raw-integer versions of the hot loops.
 //
-// Role: the hot loops of training (back-propagation's gradient and error sums, SGD with
-// momentum, the soft target update) written on the raw integer words of the native
+// Role: the hot loops of inference and training (the forward layer, back-propagation's
+// gradient and error sums, SGD with momentum, the soft target update) written on the raw
+// integer words of the native
 // fixed-point type, for the exact formats of qnet_default_config only, so that a host that
 // trains through the kernel's C-simulation runs at native integer speed. Each function
 // computes the same bits as the plain fixed-point loop it replaces, for every input
@@ -14,7 +15,8 @@
 // caller falls back to its plain loop (if constexpr on the configuration's types) whenever a
 // format differs from the one a formula was derived for.
 //
-// Never depends on anything outside hls/. Plain loops only: no intrinsics, no STL.
+// Never depends on anything outside hls/. Plain loops only: no intrinsics headers, no STL.
+// docs/hls-kernel.md ("C-simulation fast paths") lists the twins and how they were checked.
 #pragma once
 
 #include <stdint.h>
