@@ -160,16 +160,25 @@ void dense_backward(const layer_tensor<typename C::w_t, C::dims[L], C::dims[L + 
   using grad_t = typename C::grad_t;
   using delta_t = typename C::delta_t;
   constexpr unsigned n_in = C::dims[L], n_out = C::dims[L + 1];
+  // The non-zero inputs: a zero input adds a zero product, which changes nothing either (the
+  // hidden layers' inputs are ReLU outputs, about half of them 0).
+  unsigned nz[n_in];
   int64_t xr[n_in];
-  for (unsigned i = 0; i < n_in; ++i) xr[i] = x[i].raw();
+  unsigned n_nz = 0;
+  for (unsigned i = 0; i < n_in; ++i) {
+    const int64_t v = x[i].raw();
+    nz[n_nz] = i;
+    xr[n_nz] = v;
+    n_nz += v != 0 ? 1u : 0u;
+  }
   for (unsigned o = 0; o < n_out; ++o) {
     const int64_t d = dout[o].raw();
     if (d == 0) continue;
     g.b[o] = raw_value<grad_t>(saturate<40>(g.b[o].raw() + d * 256));
     grad_t* gw = g.w[o];
-    for (unsigned i = 0; i < n_in; ++i) {
-      const int64_t s = gw[i].raw() * 4 + d * xr[i];
-      gw[i] = raw_value<grad_t>(saturate<40>(rne_shift<2>(s)));
+    for (unsigned k = 0; k < n_nz; ++k) {
+      grad_t& gi = gw[nz[k]];
+      gi = raw_value<grad_t>(saturate<40>(rne_shift<2>(gi.raw() * 4 + d * xr[k])));
     }
   }
   if constexpr (L > 0) {
