@@ -151,15 +151,18 @@ struct accelerator {
   std::uint32_t action[DDQN_MAX_BATCH] = {};
   ddqn_reward_t reward[DDQN_MAX_BATCH] = {};
   std::uint8_t done[DDQN_MAX_BATCH] = {};
+  std::uint8_t expert[DDQN_MAX_BATCH] = {};
   std::vector<std::int32_t> image = std::vector<std::int32_t>(DDQN_IMAGE_WORDS);
   ddqn_q_t q[DDQN_N_ACTIONS] = {};
   std::uint32_t greedy = 0, status = 0, used = 0;
-  ddqn_loss_t loss = 0;
+  ddqn_loss_t loss = 0, margin_loss = 0;
+  // The large-margin registers, as the firmware leaves them between calls (weight 0 = off).
+  double margin = 0, margin_weight = 0;
 
   void run(std::uint32_t op, std::uint32_t batch_size = 0, double lr = 0, double mu = 0, double gamma = 0,
            double phi = 0, std::uint32_t words = DDQN_IMAGE_WORDS) {
-    ddqn_top(op, batch_size, lr, mu, gamma, phi, state, next_state, action, reward, done, image.data(), words,
-             q, &greedy, &status, &loss, &used);
+    ddqn_top(op, batch_size, lr, mu, gamma, phi, margin, margin_weight, state, next_state, action, reward,
+             done, expert, image.data(), words, q, &greedy, &status, &loss, &margin_loss, &used);
   }
 };
 
@@ -181,6 +184,28 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   char buf[160];
   std::snprintf(buf, sizeof buf, f, a, b, c);
   return buf;
+}
+
+// The relative L2 difference of two updates (trained - start) of the online weights, the fixed
+// one read back from the accelerator's stored image, and the largest single weight difference.
+struct update_diff {
+  double relative = 0, worst = 0;
+};
+update_diff compare_updates(const golden::qnet_float_params<double>& start,
+                            const golden::qnet_float_params<double>& fixed_w,
+                            const golden::qnet_float_params<float>& float_w) {
+  double diff2 = 0.0, step2 = 0.0;
+  update_diff d;
+  for (std::size_t l = 0; l < fixed_w.n_layers(); ++l) {
+    const Eigen::MatrixXd dw_fx = fixed_w.w[l] - start.w[l], dw_fl = float_w.w[l].cast<double>() - start.w[l];
+    const Eigen::VectorXd db_fx = fixed_w.b[l] - start.b[l], db_fl = float_w.b[l].cast<double>() - start.b[l];
+    diff2 += (dw_fx - dw_fl).squaredNorm() + (db_fx - db_fl).squaredNorm();
+    step2 += dw_fl.squaredNorm() + db_fl.squaredNorm();
+    d.worst =
+        std::max({d.worst, (dw_fx - dw_fl).cwiseAbs().maxCoeff(), (db_fx - db_fl).cwiseAbs().maxCoeff()});
+  }
+  d.relative = std::sqrt(diff2 / step2);
+  return d;
 }
 
 void random_state(golden::splitmix64& rng, ddqn_in_t out[DDQN_N_IN], golden_net::vector& ref) {
@@ -276,7 +301,15 @@ int main(int argc, char** argv) {
     fb[n].action = acc.action[n];
     fb[n].reward = static_cast<float>(acc.reward[n].to_double());
     fb[n].done = acc.done[n] != 0;
+    // Every third transition is a demonstration (no random draw, so the batch is the one the test
+    // bench always drew). The plain step runs with them flagged, a margin set and its weight 0:
+    // that must be the plain Double-DQN step bit for bit (--dump files identical to the kernel's
+    // before the margin term); section 5 turns the weight on.
+    acc.expert[n] = n % 3 == 0 ? 1 : 0;
+    fb[n].expert = acc.expert[n] != 0;
   }
+  acc.margin = 0.8;
+  acc.margin_weight = 0.0;
   const double lr = 0.01, mu = 0.9, gamma = 0.99, phi = 0.9;
   golden::float_hyper<float> fh{static_cast<float>(lr), static_cast<float>(mu), static_cast<float>(gamma),
                                 C::huber_loss};
@@ -305,19 +338,9 @@ int main(int argc, char** argv) {
   // activations' quantization step of 0, so that its ReLU opens in one model and not the
   // other for one sample (over 60 seeds the worst such batch differed by 5.3%). A wrong
   // step (sign, learning rate, target) differs by 100% or more; 15% separates the two.
-  double diff2 = 0.0, step2 = 0.0, max_w_err = 0.0;
   const auto start_w = golden::to_float_params<double>(host.online);
-  for (std::size_t l = 0; l < fixed_w.n_layers(); ++l) {
-    const Eigen::MatrixXd dw_fx = fixed_w.w[l] - start_w.w[l],
-                          dw_fl = float_w.w[l].cast<double>() - start_w.w[l];
-    const Eigen::VectorXd db_fx = fixed_w.b[l] - start_w.b[l],
-                          db_fl = float_w.b[l].cast<double>() - start_w.b[l];
-    diff2 += (dw_fx - dw_fl).squaredNorm() + (db_fx - db_fl).squaredNorm();
-    step2 += dw_fl.squaredNorm() + db_fl.squaredNorm();
-    max_w_err =
-        std::max({max_w_err, (dw_fx - dw_fl).cwiseAbs().maxCoeff(), (db_fx - db_fl).cwiseAbs().maxCoeff()});
-  }
-  const double rel_update_err = std::sqrt(diff2 / step2);
+  const update_diff plain_diff = compare_updates(start_w, fixed_w, float_w);
+  const double rel_update_err = plain_diff.relative, max_w_err = plain_diff.worst;
   log.check(rel_update_err <= 0.15, "train: update vs float update",
             fmt("relative L2 difference %.4f (need <= 0.15), worst weight %.3g", rel_update_err, max_w_err));
   // The accelerator's forward pass on its trained weights, against the float model holding
@@ -354,7 +377,41 @@ int main(int argc, char** argv) {
   log.check(max_kept <= golden::q_error_bound<C>(stepped.online), "weights kept after refused loads",
             fmt("max |Q - Q_float| %.6f", max_kept));
 
-  // 5. The analytic FPGA estimate of this configuration.
+  // 5. A DQfD step: the same batch, a third of it demonstrations, with the large-margin loss on,
+  // from the initial weights again, against the golden model (same checks as the plain step).
+  hls::store_weight_image<C>(host.online_master, acc.image.data());
+  acc.run(hls::DDQN_OP_LOAD_WEIGHTS);
+  log.check(acc.status == hls::DDQN_ST_OK, "margin: reload weight image", hls::ddqn_status_name(acc.status));
+  for (unsigned i = 0; i < DDQN_N_IN; ++i) acc.state[0][i] = static_cast<double>(fb[0].state[i]);
+  acc.margin = 0.8;
+  acc.margin_weight = 0.5;
+  golden::ddqn_float<float> ref_m(golden::to_float_params<float>(host.online));
+  golden::float_hyper<float> fh_m = fh;
+  fh_m.margin = static_cast<float>(ddqn_hyper_t(acc.margin).to_double());
+  fh_m.margin_weight = static_cast<float>(ddqn_hyper_t(acc.margin_weight).to_double());
+  acc.run(hls::DDQN_OP_TRAIN, batch, lr, mu, gamma);
+  log.check(acc.status == hls::DDQN_ST_OK && acc.used == batch, "margin: status and transitions used",
+            fmt("status %.0f, used %.0f of %.0f", acc.status, acc.used, batch));
+  const golden::float_train_report<float> ref_m_rep = ref_m.train_step(fb, fh_m);
+  const double margin_loss = acc.margin_loss.to_double(), margin_total = acc.loss.to_double();
+  log.check(
+      ref_m_rep.margin_loss > 0.0f && std::fabs(margin_loss - ref_m_rep.margin_loss) <=
+                                          1e-3 * std::max(1.0, static_cast<double>(ref_m_rep.margin_loss)),
+      "margin: large-margin loss", fmt("%.6f vs float %.6f", margin_loss, ref_m_rep.margin_loss));
+  log.check(
+      std::fabs(margin_total - ref_m_rep.loss) <= 1e-3 * std::max(1.0, static_cast<double>(ref_m_rep.loss)),
+      "margin: total loss", fmt("%.6f vs float %.6f", margin_total, ref_m_rep.loss));
+  acc.run(hls::DDQN_OP_STORE_WEIGHTS);
+  hls::ddqn_core<C> stepped_m{};
+  hls::load_weight_image<C>(stepped_m, acc.image.data(), DDQN_IMAGE_WORDS);
+  const update_diff margin_diff = compare_updates(
+      start_w, golden::to_float_params<double>(stepped_m.online_master), ref_m.online().weights());
+  log.check(margin_diff.relative <= 0.15, "margin: update vs float update",
+            fmt("relative L2 difference %.4f (need <= 0.15), worst weight %.3g", margin_diff.relative,
+                margin_diff.worst));
+  acc.margin_weight = 0.0;
+
+  // 6. The analytic FPGA estimate of this configuration.
   using E = hls::fpga_estimate<C>;
   std::fprintf(
       log.text,
@@ -399,6 +456,15 @@ int main(int argc, char** argv) {
                                   {"relative_update_error", rel_update_err},
                                   {"worst_weight_error", max_w_err},
                                   {"after_train_max_abs_q_error", max_after}}},
+                                {"margin_train",
+                                 {{"margin", fh_m.margin},
+                                  {"margin_weight", fh_m.margin_weight},
+                                  {"loss", margin_total},
+                                  {"float_loss", ref_m_rep.loss},
+                                  {"margin_loss", margin_loss},
+                                  {"float_margin_loss", ref_m_rep.margin_loss},
+                                  {"relative_update_error", margin_diff.relative},
+                                  {"worst_weight_error", margin_diff.worst}}},
                                 {"estimate",
                                  {{"clock_mhz", hls::fpga_target::clock_mhz},
                                   {"inference_cycles", E::inference_cycles()},

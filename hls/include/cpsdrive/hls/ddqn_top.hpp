@@ -35,10 +35,13 @@ constexpr unsigned DDQN_MAX_BATCH = cpsdrive::hls::top_max_batch;
 constexpr unsigned DDQN_IMAGE_WORDS = cpsdrive::hls::top_image_words;
 
 // One call = one operation (ddqn_op). Outputs not produced by an operation are left as they
-// were; *status_out is always written.
+// were; *status_out is always written. margin / margin_weight and expert[] are DQfD's
+// large-margin loss on demonstrations (TRAIN only; margin_weight 0 = off, the plain step).
 void ddqn_top(uint32_t op, uint32_t batch_size, ddqn_hyper_t lr, ddqn_hyper_t momentum, ddqn_hyper_t gamma,
-              ddqn_hyper_t phi, const ddqn_in_t state[DDQN_MAX_BATCH][DDQN_N_IN],
+              ddqn_hyper_t phi, ddqn_hyper_t margin, ddqn_hyper_t margin_weight,
+              const ddqn_in_t state[DDQN_MAX_BATCH][DDQN_N_IN],
               const ddqn_in_t next_state[DDQN_MAX_BATCH][DDQN_N_IN], const uint32_t action[DDQN_MAX_BATCH],
               const ddqn_reward_t reward[DDQN_MAX_BATCH], const uint8_t done[DDQN_MAX_BATCH],
-              int32_t weight_image[DDQN_IMAGE_WORDS], uint32_t weight_words, ddqn_q_t q_out[DDQN_N_ACTIONS],
-              uint32_t* action_out, uint32_t* status_out, ddqn_loss_t* loss_out, uint32_t* used_out);
+              const uint8_t expert[DDQN_MAX_BATCH], int32_t weight_image[DDQN_IMAGE_WORDS],
+              uint32_t weight_words, ddqn_q_t q_out[DDQN_N_ACTIONS], uint32_t* action_out,
+              uint32_t* status_out, ddqn_loss_t* loss_out, ddqn_loss_t* margin_loss_out, uint32_t* used_out);

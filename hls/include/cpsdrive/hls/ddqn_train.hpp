@@ -5,6 +5,9 @@
 //     a* = argmax_a' Q_online(s', a')                       (online net selects)
 //     y  = r + gamma * (1 - done) * Q_target(s', a*)       (target net evaluates)
 //     e  = Q_online(s, a) - y;  L = Huber(e) or e^2/2
+//   for an expert transition (a = a_E, a demonstration), DQfD's large-margin term
+//     J_E = max_a' [Q_online(s, a') + l(a_E, a')] - Q_online(s, a_E), l = margin off a_E;
+//     L += lambda J_E                                      (Hester et al. 2018)
 //   g = mean over the batch of dL/dtheta; v <- mu v + g; theta <- theta - lr v
 // plus the soft target update theta' <- phi theta' + (1 - phi) theta.
 // Never depends on anything outside hls/.
@@ -63,15 +66,26 @@ struct ddqn_batch {
   typename C::in_t next_state[C::max_batch][C::dims[0]];
   uint32_t action[C::max_batch];
   typename C::reward_t reward[C::max_batch];
-  uint8_t done[C::max_batch];  // nonzero: s' is terminal, no bootstrap
+  uint8_t done[C::max_batch];    // nonzero: s' is terminal, no bootstrap
+  uint8_t expert[C::max_batch];  // nonzero: a demonstration, the large-margin loss applies
+};
+
+// DQfD's large-margin loss on demonstrations: l(a_E, a) = margin for a != a_E, weighed by
+// lambda = weight against the TD loss. weight 0 turns it off and the step is bit for bit the
+// plain Double-DQN step.
+template <class C>
+struct ddqn_margin {
+  typename C::hyper_t margin;
+  typename C::hyper_t weight;
 };
 
 template <class C>
 struct ddqn_train_report {
-  uint32_t status;          // ddqn_status
-  uint32_t n_used;          // transitions that contributed to the step
-  uint32_t n_skipped;       // transitions refused (action index out of range)
-  typename C::loss_t loss;  // mean TD loss over the used transitions (before the step)
+  uint32_t status;                 // ddqn_status
+  uint32_t n_used;                 // transitions that contributed to the step
+  uint32_t n_skipped;              // transitions refused (action index out of range)
+  typename C::loss_t loss;         // mean loss over the used transitions (before the step): TD + margin
+  typename C::loss_t margin_loss;  // the large-margin term's share of `loss`: lambda mean J_E
 };
 
 // The Double-DQN target y for one transition.
@@ -87,6 +101,30 @@ typename C::q_t ddqn_target(const qnet_params<C>& online, const qnet_params<C>& 
   const uint32_t a_star = qnet_infer<C>(online, next_state, q_online);
   (void)qnet_infer<C>(target, next_state, q_target);
   return q_t(reward + gamma * q_target[a_star]);
+}
+
+// The large-margin term of one expert transition with action a_e: returns the action a_max that
+// maximises Q(s, a) + l(a_e, a) (ties to the lowest index, the rule of argmax) and sets
+// j_e = Q(s, a_max) + l(a_e, a_max) - Q(s, a_e) >= 0. The sums are exact (one bit wider than
+// q_t), so the comparison chain decides as the exact arithmetic would.
+template <class C>
+uint32_t large_margin_argmax(const typename C::q_t q[C::dims[C::n_layers]], uint32_t a_e,
+                             const typename C::q_t& margin, typename C::loss_t& j_e) {
+  using q_t = typename C::q_t;
+  constexpr unsigned n_actions = C::dims[C::n_layers];
+  uint32_t best = 0;
+  q_t best_l = a_e == 0 ? q_t(0) : margin;
+MarginArgmax:
+  for (uint32_t k = 1; k < n_actions; ++k) {
+#pragma HLS PIPELINE II = 1
+    const q_t l_k = k == a_e ? q_t(0) : margin;
+    if (q[k] + l_k > q[best] + best_l) {
+      best = k;
+      best_l = l_k;
+    }
+  }
+  j_e = q[best] + best_l - q[a_e];
+  return best;
 }
 
 // Back-propagate from layer L down to layer 0, accumulating gradients.
@@ -152,21 +190,26 @@ void ddqn_soft_update(ddqn_core<C>& core, const typename C::hyper_t& phi) {
   for_each_pair(core.target, core.target_master, [](w_t& w, const master_t& m) { w = m; });
 }
 
-// The batch-mean gradient of the TD loss with respect to the online weights (the targets y
-// are held constant, as in DQN), into `grads`. Transitions whose action index is out of
-// range are skipped and counted; the mean is over the transitions used. Reports the mean
-// loss. Nothing but `grads` is written.
+// The batch-mean gradient of the TD loss plus lambda times the large-margin loss of the expert
+// transitions with respect to the online weights (the targets y are held constant, as in DQN),
+// into `grads`. Transitions whose action index is out of range are skipped and counted; both
+// means are over the transitions used. The margin term puts +lambda/n on the output of the
+// maximising action and -lambda/n on a_E's, nothing when they are the same action. Reports the
+// mean loss and the margin term's share. Nothing but `grads` is written.
 template <class C>
-ddqn_train_report<C> ddqn_gradients(
-    const ddqn_core<C>& core, const typename C::in_t state[C::max_batch][C::dims[0]],
-    const typename C::in_t next_state[C::max_batch][C::dims[0]], const uint32_t action[C::max_batch],
-    const typename C::reward_t reward[C::max_batch], const uint8_t done[C::max_batch], uint32_t batch_size,
-    const typename C::hyper_t& gamma, qnet_tensor<C, typename C::grad_t>& grads) {
+ddqn_train_report<C> ddqn_gradients(const ddqn_core<C>& core,
+                                    const typename C::in_t state[C::max_batch][C::dims[0]],
+                                    const typename C::in_t next_state[C::max_batch][C::dims[0]],
+                                    const uint32_t action[C::max_batch],
+                                    const typename C::reward_t reward[C::max_batch],
+                                    const uint8_t done[C::max_batch], const uint8_t expert[C::max_batch],
+                                    uint32_t batch_size, const typename C::hyper_t& gamma,
+                                    const ddqn_margin<C>& margin, qnet_tensor<C, typename C::grad_t>& grads) {
   using q_t = typename C::q_t;
   using delta_t = typename C::delta_t;
   using loss_t = typename C::loss_t;
   constexpr unsigned n_actions = C::dims[C::n_layers];
-  ddqn_train_report<C> rep{DDQN_ST_OK, 0, 0, loss_t(0)};
+  ddqn_train_report<C> rep{DDQN_ST_OK, 0, 0, loss_t(0), loss_t(0)};
   clear(grads);
   if (batch_size == 0 || batch_size > C::max_batch) {
     rep.status = DDQN_ST_BAD_BATCH;
@@ -183,6 +226,11 @@ CountValid:
   }
   const typename C::hyper_t inv_n = reciprocal_of_count<C>(rep.n_used);
   typename C::acc_t loss_sum = 0;
+  // lambda / n, the margin gradient on each of the two outputs it touches; 0 when the term is
+  // off, which makes every margin addition below an exact no-op.
+  const typename C::hyper_t margin_step = margin.weight * inv_n;
+  const q_t margin_q = margin.margin;  // l at Q's resolution, so the chain compares q_t sums
+  loss_t margin_sum = 0;               // sum of J_E (loss_t: 64 terms of a few units fit)
 Samples:
   for (uint32_t n = 0; n < C::max_batch; ++n) {
     if (n >= batch_size || action[n] >= n_actions) continue;
@@ -190,18 +238,47 @@ Samples:
     const q_t y = ddqn_target<C>(core.online, core.target, next_state[n], reward[n], done[n] != 0, gamma);
     qnet_activations<C> acts;
     qnet_forward_layers<C>(core.online, state[n], acts);
-    const q_t q_sa = qnet_q_values<C>(acts)[a];
+    const q_t* q = qnet_q_values<C>(acts);
+    const q_t q_sa = q[a];
     const auto e = q_sa - y;
     loss_sum += td_loss_value<C>(e);
     const delta_t dq_a = td_loss_grad<C>(e) * inv_n;
+    uint32_t a_max = a;
+    delta_t dq_margin = delta_t(0);
+    if (expert[n] != 0) {
+      loss_t j_e = loss_t(0);
+      a_max = large_margin_argmax<C>(q, a, margin_q, j_e);
+      margin_sum += j_e;
+      if (a_max != a) dq_margin = margin_step;
+    }
     delta_t dq[n_actions];
   OutputError:
-    for (unsigned k = 0; k < n_actions; ++k) dq[k] = k == a ? dq_a : delta_t(0);
+    for (unsigned k = 0; k < n_actions; ++k) {
+      delta_t d = k == a ? dq_a : delta_t(0);
+      if (k == a) d = d - dq_margin;
+      if (k == a_max) d = d + dq_margin;
+      dq[k] = d;
+    }
     qnet_backward_layers<C, C::n_layers - 1>(core.online, state[n], acts, dq, grads);
   }
-  rep.loss = loss_sum * inv_n;
+  const loss_t td_mean = loss_sum * inv_n;
+  rep.margin_loss = margin_sum * margin_step;
+  rep.loss = td_mean + rep.margin_loss;
   if (rep.n_skipped != 0) rep.status = DDQN_ST_ACTION_SKIPPED;
   return rep;
+}
+
+// The TD loss alone (no demonstrations): the step as it was before the margin term existed.
+template <class C>
+ddqn_train_report<C> ddqn_gradients(
+    const ddqn_core<C>& core, const typename C::in_t state[C::max_batch][C::dims[0]],
+    const typename C::in_t next_state[C::max_batch][C::dims[0]], const uint32_t action[C::max_batch],
+    const typename C::reward_t reward[C::max_batch], const uint8_t done[C::max_batch], uint32_t batch_size,
+    const typename C::hyper_t& gamma, qnet_tensor<C, typename C::grad_t>& grads) {
+  const uint8_t no_expert[C::max_batch] = {};
+  const ddqn_margin<C> off{typename C::hyper_t(0), typename C::hyper_t(0)};
+  return ddqn_gradients<C>(core, state, next_state, action, reward, done, no_expert, batch_size, gamma, off,
+                           grads);
 }
 
 // One training step: gradients, then SGD with momentum. A batch with no valid transition
@@ -212,16 +289,38 @@ ddqn_train_report<C> ddqn_train_step(ddqn_core<C>& core,
                                      const typename C::in_t next_state[C::max_batch][C::dims[0]],
                                      const uint32_t action[C::max_batch],
                                      const typename C::reward_t reward[C::max_batch],
-                                     const uint8_t done[C::max_batch], uint32_t batch_size,
-                                     const ddqn_hyper<C>& h) {
+                                     const uint8_t done[C::max_batch], const uint8_t expert[C::max_batch],
+                                     uint32_t batch_size, const ddqn_hyper<C>& h,
+                                     const ddqn_margin<C>& margin) {
   qnet_tensor<C, typename C::grad_t> grads;
-  const ddqn_train_report<C> rep =
-      ddqn_gradients<C>(core, state, next_state, action, reward, done, batch_size, h.gamma, grads);
+  const ddqn_train_report<C> rep = ddqn_gradients<C>(core, state, next_state, action, reward, done, expert,
+                                                     batch_size, h.gamma, margin, grads);
   if (rep.status == DDQN_ST_OK || rep.status == DDQN_ST_ACTION_SKIPPED) sgd_momentum_step(core, grads, h);
   return rep;
 }
 
-// The same step on a batch held in one struct (host-side convenience).
+// Without demonstrations (no expert flags, margin off).
+template <class C>
+ddqn_train_report<C> ddqn_train_step(ddqn_core<C>& core,
+                                     const typename C::in_t state[C::max_batch][C::dims[0]],
+                                     const typename C::in_t next_state[C::max_batch][C::dims[0]],
+                                     const uint32_t action[C::max_batch],
+                                     const typename C::reward_t reward[C::max_batch],
+                                     const uint8_t done[C::max_batch], uint32_t batch_size,
+                                     const ddqn_hyper<C>& h) {
+  const uint8_t no_expert[C::max_batch] = {};
+  const ddqn_margin<C> off{typename C::hyper_t(0), typename C::hyper_t(0)};
+  return ddqn_train_step<C>(core, state, next_state, action, reward, done, no_expert, batch_size, h, off);
+}
+
+// The same steps on a batch held in one struct (host-side convenience); the batch's expert
+// flags count only when the margin is on.
+template <class C>
+ddqn_train_report<C> ddqn_train_step(ddqn_core<C>& core, const ddqn_batch<C>& batch, uint32_t batch_size,
+                                     const ddqn_hyper<C>& h, const ddqn_margin<C>& margin) {
+  return ddqn_train_step<C>(core, batch.state, batch.next_state, batch.action, batch.reward, batch.done,
+                            batch.expert, batch_size, h, margin);
+}
 template <class C>
 ddqn_train_report<C> ddqn_train_step(ddqn_core<C>& core, const ddqn_batch<C>& batch, uint32_t batch_size,
                                      const ddqn_hyper<C>& h) {

@@ -1,8 +1,8 @@
 // cpsdrive/golden/ddqn_float.hpp - the float golden model of the Double-DQN training step.
 //
-// Role: the same algorithm as hls/include/cpsdrive/hls/ddqn_train.hpp, step for step, in floating point, so the
-// kernel's fixed-point training can be compared with it and its gradients checked by finite
-// differences. Host-side only; never synthesized.
+// Role: the same algorithm as hls/include/cpsdrive/hls/ddqn_train.hpp, step for step, in floating point, so
+// the kernel's fixed-point training can be compared with it and its gradients checked by finite differences.
+// Host-side only; never synthesized.
 #pragma once
 
 #include <cmath>
@@ -21,6 +21,7 @@ struct float_transition {
   std::uint32_t action = 0;
   Scalar reward = 0;
   bool done = false;
+  bool expert = false;  // a demonstration: DQfD's large-margin loss applies (action = a_E)
 };
 
 template <class Scalar>
@@ -29,12 +30,17 @@ struct float_hyper {
   Scalar momentum = Scalar(0.9);
   Scalar gamma = Scalar(0.99);
   bool huber = true;
+  // DQfD's large-margin loss (Hester et al. 2018): l(a_E, a) = margin off a_E, weighed by
+  // margin_weight against the TD loss; 0 = off.
+  Scalar margin = Scalar(0.8);
+  Scalar margin_weight = Scalar(0);
 };
 
 template <class Scalar>
 struct float_train_report {
   std::size_t n_used = 0, n_skipped = 0;
-  Scalar loss = 0;  // mean TD loss before the step
+  Scalar loss = 0;         // mean loss before the step: TD + margin_weight * mean J_E
+  Scalar margin_loss = 0;  // the margin term's share of `loss`
 };
 
 template <class Scalar>
@@ -69,6 +75,38 @@ class ddqn_float {
     return n == 0 ? Scalar(0) : sum / static_cast<Scalar>(n);
   }
 
+  // DQfD's J_E = max_a [q(a) + l(a_e, a)] - q(a_e) for Q-values q; returns the maximising action
+  // (ties to the lowest index, as the kernel) and sets j_e.
+  static std::size_t margin_argmax(const vector& q, std::uint32_t a_e, Scalar margin, Scalar& j_e) {
+    std::size_t best = 0;
+    Scalar best_z = q[0] + (a_e == 0 ? Scalar(0) : margin);
+    for (Eigen::Index k = 1; k < q.size(); ++k) {
+      const Scalar z = q[k] + (static_cast<std::uint32_t>(k) == a_e ? Scalar(0) : margin);
+      if (z > best_z) {
+        best = static_cast<std::size_t>(k);
+        best_z = z;
+      }
+    }
+    j_e = best_z - q[a_e];
+    return best;
+  }
+
+  // margin_weight times the large-margin loss summed over the valid expert transitions, divided
+  // by the number of valid transitions (as the TD loss is averaged).
+  Scalar margin_loss(const std::vector<transition>& batch, Scalar margin, Scalar margin_weight) {
+    Scalar sum = 0;
+    std::size_t n = 0;
+    for (const transition& t : batch) {
+      if (!valid(t)) continue;
+      ++n;
+      if (!t.expert) continue;
+      Scalar j_e = 0;
+      (void)margin_argmax(online_.forward(t.state), t.action, margin, j_e);
+      sum += j_e;
+    }
+    return n == 0 ? Scalar(0) : margin_weight * sum / static_cast<Scalar>(n);
+  }
+
   // Targets of every valid transition, in batch order.
   std::vector<Scalar> targets(const std::vector<transition>& batch, Scalar gamma) {
     std::vector<Scalar> y;
@@ -96,14 +134,39 @@ class ddqn_float {
     return g;
   }
 
+  // Gradient of loss(batch, y) + margin_loss(batch, margin, margin_weight): the margin term adds
+  // +margin_weight / n on the maximising action's output and -margin_weight / n on a_E's.
+  params gradient(const std::vector<transition>& batch, const std::vector<Scalar>& y, bool huber,
+                  Scalar margin, Scalar margin_weight) {
+    params g = gradient(batch, y, huber);
+    if (margin_weight == Scalar(0)) return g;
+    std::size_t n_used = 0;
+    for (const transition& t : batch) n_used += valid(t) ? 1 : 0;
+    if (n_used == 0) return g;
+    const Scalar step = margin_weight / static_cast<Scalar>(n_used);
+    for (const transition& t : batch) {
+      if (!valid(t) || !t.expert) continue;
+      Scalar j_e = 0;
+      const std::size_t a_max = margin_argmax(online_.forward(t.state), t.action, margin, j_e);
+      if (a_max == t.action) continue;
+      vector dq = vector::Zero(static_cast<Eigen::Index>(online_.n_actions()));
+      dq[static_cast<Eigen::Index>(a_max)] = step;
+      dq[t.action] = -step;
+      online_.backward(dq, g);
+    }
+    return g;
+  }
+
   // One optimizer step, as the kernel's ddqn_train_step.
   float_train_report<Scalar> train_step(const std::vector<transition>& batch, const float_hyper<Scalar>& h) {
     float_train_report<Scalar> rep;
     for (const transition& t : batch) (valid(t) ? rep.n_used : rep.n_skipped) += 1;
     if (rep.n_used == 0) return rep;
     const std::vector<Scalar> y = targets(batch, h.gamma);
-    rep.loss = loss(batch, y, h.huber);
-    const params g = gradient(batch, y, h.huber);
+    rep.margin_loss =
+        h.margin_weight == Scalar(0) ? Scalar(0) : margin_loss(batch, h.margin, h.margin_weight);
+    rep.loss = loss(batch, y, h.huber) + rep.margin_loss;
+    const params g = gradient(batch, y, h.huber, h.margin, h.margin_weight);
     params& w = online_.weights();
     for (std::size_t l = 0; l < w.n_layers(); ++l) {
       velocity_.w[l] = h.momentum * velocity_.w[l] + g.w[l];

@@ -6,13 +6,16 @@
 // What the kernel fixes (so train() refuses other options with std::invalid_argument, naming them):
 // Double DQN only, the loss chosen at synthesis (C::huber_loss), SGD with momentum (the momentum is this
 // back end's configuration, the learning rate comes per step), no gradient clipping, no importance
-// weights, one discount per batch (the kernel's scalar gamma), at most C::max_batch transitions.
+// weights, one discount per batch (the kernel's scalar gamma), at most C::max_batch transitions, the
+// large-margin loss's margin and margin_weight in the kernel's hyper_t range [0, 2) (DQfD's J_E on the
+// batch's expert transitions runs in the kernel's TRAIN operation; report.margin_loss is the kernel's).
 // Inputs, rewards and hyperparameters are quantized to the kernel's types on the way in (states: NaN
 // 0, +-inf saturated, as golden::quantize_state defines).
 //
 // The report's loss is the kernel's; per-transition TD errors and the mean Q of the taken actions,
 // which the kernel does not return, come from the same kernel functions run on the state before the
-// step (diagnostics, on by default; off saves three forward passes per transition).
+// step (diagnostics, on by default; off saves three forward passes per transition), and so does each
+// transition's large-margin term J_E (margin_terms()).
 #pragma once
 
 #include <cmath>
@@ -103,16 +106,26 @@ class fixed_backend final : public q_backend {
       buf_.action[k] = b.actions[k];
       buf_.reward[k] = static_cast<double>(b.rewards[j]);
       buf_.done[k] = b.dones[j] != 0.0f ? 1 : 0;
+      buf_.expert[k] = !b.expert.empty() && b.expert[k] != 0 ? 1 : 0;
     }
+    margin_ = hyper_t(static_cast<double>(o.margin));
+    margin_weight_ = hyper_t(static_cast<double>(o.margin_weight));
     report.td_errors.clear();
     report.mean_abs_td = 0;
     report.mean_q_taken = 0;
+    margin_terms_.clear();
     if (config_.diagnostics) diagnose(n, hyper_t(static_cast<double>(gamma)), report);
     const std::uint32_t status =
         run(hls::DDQN_OP_TRAIN, static_cast<std::uint32_t>(n), o.learning_rate, gamma);
     report.loss = static_cast<float>(loss_out_.to_double());
+    report.margin_loss = static_cast<float>(margin_loss_out_.to_double());
     (void)status;
   }
+
+  // J_E = max_a [Q(s, a) + l(a_E, a)] - Q(s, a_E) of each transition of the last train() before the
+  // step, unweighted (0 for transitions that are no demonstration or have an out-of-range action);
+  // empty when diagnostics are off. The kernel's own function on the kernel's Q-values.
+  const std::vector<float>& margin_terms() const { return margin_terms_; }
 
   // tau = 1: the kernel's SYNC_TARGET; otherwise SOFT_UPDATE with the kernel's phi = 1 - tau (its phi
   // weighs the target).
@@ -188,18 +201,34 @@ class fixed_backend final : public q_backend {
       if (b.discounts[j] != b.discounts[0])
         throw std::invalid_argument(who + "the kernel takes one discount per batch; this batch mixes them");
     }
+    // The kernel's registers are hyper_t, [-2, 2); a negative margin or weight would turn the loss
+    // around, and a value of 2 or more would saturate silently.
+    const auto in_hyper_range = [](float v) { return v >= 0.0f && v < 2.0f; };
+    if (!in_hyper_range(o.margin))
+      throw std::invalid_argument(who + "margin " + std::to_string(o.margin) +
+                                  " is outside the kernel's hyper_t range [0, 2)");
+    if (!in_hyper_range(o.margin_weight))
+      throw std::invalid_argument(who + "margin_weight " + std::to_string(o.margin_weight) +
+                                  " is outside the kernel's hyper_t range [0, 2)");
+    if (!b.expert.empty() && b.expert.size() != b.size())
+      throw std::invalid_argument(who + "expert flags for " + std::to_string(b.expert.size()) +
+                                  " transitions in a batch of " + std::to_string(b.size()));
   }
 
-  // Q(s, a) - y per transition and the mean Q(s, a), from the network before the step.
+  // Q(s, a) - y per transition, the mean Q(s, a) and each J_E, from the network before the step.
   void diagnose(std::size_t n, const hyper_t& gamma, train_report& report) {
     double sum_abs = 0, sum_q = 0;
     for (std::size_t k = 0; k < n; ++k) {
       if (buf_.action[k] >= n_out) {
         report.td_errors.push_back(0.0f);
+        margin_terms_.push_back(0.0f);
         continue;
       }
       q_t q[n_out];
       (void)hls::qnet_infer<C>(core_.online, buf_.state[k], q);
+      typename C::loss_t j_e = typename C::loss_t(0);
+      if (buf_.expert[k] != 0) (void)hls::large_margin_argmax<C>(q, buf_.action[k], q_t(margin_), j_e);
+      margin_terms_.push_back(static_cast<float>(j_e.to_double()));
       const q_t y = hls::ddqn_target<C>(core_.online, core_.target, buf_.next_state[k], buf_.reward[k],
                                         buf_.done[k] != 0, gamma);
       const double e = q[buf_.action[k]].to_double() - y.to_double();
@@ -219,11 +248,14 @@ class fixed_backend final : public q_backend {
                                  hyper_t(static_cast<double>(lr)),
                                  hyper_t(static_cast<double>(config_.momentum)),
                                  hyper_t(static_cast<double>(gamma)),
-                                 phi_};
+                                 phi_,
+                                 margin_,
+                                 margin_weight_};
     std::uint32_t action = 0, used = 0;
-    const std::uint32_t status = hls::ddqn_execute<C>(
-        core_, call, buf_.state, buf_.next_state, buf_.action, buf_.reward, buf_.done, image_.data(),
-        static_cast<std::uint32_t>(image_.size()), q_out_, &action, &loss_out_, &used);
+    const std::uint32_t status =
+        hls::ddqn_execute<C>(core_, call, buf_.state, buf_.next_state, buf_.action, buf_.reward, buf_.done,
+                             buf_.expert, image_.data(), static_cast<std::uint32_t>(image_.size()), q_out_,
+                             &action, &loss_out_, &margin_loss_out_, &used);
     if (status != hls::DDQN_ST_OK && !(op == hls::DDQN_OP_TRAIN && status == hls::DDQN_ST_ACTION_SKIPPED))
       throw std::runtime_error(std::string("fixed back end: the kernel refused the operation: ") +
                                hls::ddqn_status_name(status));
@@ -236,7 +268,11 @@ class fixed_backend final : public q_backend {
   std::vector<std::int32_t> image_ = std::vector<std::int32_t>(hls::weight_image_words<C>(), 0);
   q_t q_out_[n_out]{};
   typename C::loss_t loss_out_{};
+  typename C::loss_t margin_loss_out_{};
   hyper_t phi_{};
+  hyper_t margin_{};  // the large-margin registers of the last train()
+  hyper_t margin_weight_{};
+  std::vector<float> margin_terms_;
   weight_conversion_report conversion_{};
 };
 
