@@ -77,7 +77,7 @@ set_tests_properties(hls/synth_check/help PROPERTIES
 # proof that the test bench fails when a golden value is perturbed.
 cpsdrive_add_catch_test(hls_kernel_tests LABEL hls
   SOURCES test_qnet_forward.cpp test_qnet_backward.cpp test_ddqn_update.cpp test_weight_image.cpp
-          test_fpga_estimate.cpp test_train_convergence.cpp
+          test_fpga_estimate.cpp test_train_convergence.cpp test_large_margin.cpp
   LIBS cpsdrive_golden cpsdrive_hls_tools)
 
 cpsdrive_add_program_test(csim_testbench LABEL hls COMMAND $<TARGET_FILE:cpsdrive-hls-csim> --states 10000)
