@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cpsdrive/base/splitmix64.hpp"
+#include "cpsdrive/golden/ddqn_float.hpp"
 #include "cpsdrive/host/rl/fixed_backend.hpp"
 #include "cpsdrive/host/rl/float_backend.hpp"
 #include "cpsdrive/host/rl/weight_image_io.hpp"
@@ -55,6 +56,40 @@ float_backend_config float_config(std::uint64_t seed) {
 struct twelve_inputs : C {
   static constexpr unsigned dims[C::n_layers + 1] = {12, 32, 32, 9};
 };
+
+// The golden float model holding the fixed back end's current master weights (online and target equal,
+// as after a load), and the batch as the kernel sees it (states, rewards quantized to its types).
+golden::ddqn_float<float> golden_of(fixed_backend<C>& fx) {
+  const std::vector<std::int32_t> image = fx.weight_image();
+  hls::ddqn_core<C> core{};
+  REQUIRE(hls::load_weight_image<C>(core, image.data(), static_cast<std::uint32_t>(image.size())) ==
+          hls::DDQN_ST_OK);
+  return golden::ddqn_float<float>(golden::to_float_params<float>(core.online_master));
+}
+
+std::vector<golden::float_transition<float>> golden_batch(const transition_batch& b) {
+  std::vector<golden::float_transition<float>> out(b.size());
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const auto j = static_cast<Eigen::Index>(k);
+    C::in_t q[n_in];
+    auto& t = out[k];
+    t.state.resize(n_in);
+    t.next_state.resize(n_in);
+    golden::quantize_state<C>(b.states.col(j).data(), q);
+    for (unsigned i = 0; i < n_in; ++i) t.state[i] = static_cast<float>(q[i].to_double());
+    golden::quantize_state<C>(b.next_states.col(j).data(), q);
+    for (unsigned i = 0; i < n_in; ++i) t.next_state[i] = static_cast<float>(q[i].to_double());
+    t.action = b.actions[k];
+    t.reward = static_cast<float>(C::reward_t(static_cast<double>(b.rewards[j])).to_double());
+    t.done = b.dones[j] != 0.0f;
+    t.expert = !b.expert.empty() && b.expert[k] != 0;
+  }
+  return out;
+}
+
+float as_hyper(float v) {
+  return static_cast<float>(C::hyper_t(static_cast<double>(v)).to_double());
+}
 
 struct temp_dir {
   std::filesystem::path path =
@@ -143,6 +178,18 @@ TEST_CASE("fixed back end refuses what the kernel cannot do and names it", "[rl]
   mixed.discounts[3] = 0.5f;
   refused(o, mixed, "one discount per batch");
   refused(o, random_batch(C::max_batch + 1, 3), "batch of 65");
+  train_options wide_margin = o;
+  wide_margin.margin = 2.0f;
+  refused(wide_margin, b, "margin 2.000000 is outside the kernel's hyper_t range [0, 2)");
+  train_options negative_weight = o;
+  negative_weight.margin_weight = -0.25f;
+  refused(negative_weight, b, "margin_weight -0.250000 is outside the kernel's hyper_t range [0, 2)");
+  train_options nan_weight = o;
+  nan_weight.margin_weight = std::nanf("");
+  refused(nan_weight, b, "margin_weight");
+  transition_batch short_flags = b;
+  short_flags.expert.assign(3, 1);
+  refused(o, short_flags, "expert flags for 3 transitions in a batch of 8");
   matrix_f q;
   CHECK_THROWS_AS(fx.q_values(matrix_f::Zero(12, 1), q), std::invalid_argument);
   CHECK_THROWS_AS(fx.update_target(0.0f), std::invalid_argument);
@@ -234,4 +281,94 @@ TEST_CASE("a corrupt or mismatched weight image file is refused with the problem
   std::vector<std::int32_t> other = weight_image_from<twelve_inputs>(small);
   other.resize(words.size(), 0);  // same length, so the layout word is what is checked
   refused(write("layout.img", weight_image_bytes(other)), "another network layout");
+}
+
+TEST_CASE("fixed back end with demonstrations and the large-margin loss agrees with the golden float model",
+          "[rl][fixed][margin]") {
+  fixed_backend<C> fx({0.9f, 13, true});
+  transition_batch b = random_batch(32, 17);
+  b.expert.assign(32, 0);
+  for (std::size_t k = 0; k < 32; k += 2) b.expert[k] = 1;  // half of the batch are demonstrations
+  train_options o;
+  o.learning_rate = 0.02f;
+  o.margin = 0.8f;
+  o.margin_weight = 0.5f;
+  golden::ddqn_float<float> ref = golden_of(fx);
+  const auto gb = golden_batch(b);
+  golden::float_hyper<float> h;
+  h.lr = as_hyper(o.learning_rate);
+  h.momentum = as_hyper(0.9f);
+  h.gamma = as_hyper(0.99f);
+  h.huber = C::huber_loss;
+  h.margin = as_hyper(o.margin);
+  h.margin_weight = as_hyper(o.margin_weight);
+  for (int step = 0; step < 20; ++step) {
+    const train_report rx = fx.train(b, o);
+    const auto rg = ref.train_step(gb, h);
+    if (step == 0) {
+      INFO("fixed loss " << rx.loss << " (margin " << rx.margin_loss << "), float " << rg.loss << " ("
+                         << rg.margin_loss << ")");
+      REQUIRE(rg.margin_loss > 0.01f);  // the demonstrations are not yet ahead by the margin
+      CHECK(rx.margin_loss == Approx(rg.margin_loss).epsilon(1e-3).margin(1e-4));
+      CHECK(rx.loss == Approx(rg.loss).epsilon(1e-3).margin(1e-4));
+      // The per-transition terms the diagnostics report add up to the kernel's margin loss.
+      REQUIRE(fx.margin_terms().size() == 32);
+      double sum = 0;
+      for (std::size_t k = 0; k < 32; ++k) {
+        if (b.expert[k] == 0) CHECK(fx.margin_terms()[k] == 0.0f);
+        sum += fx.margin_terms()[k];
+      }
+      CHECK(o.margin_weight * sum / 32 == Approx(rx.margin_loss).epsilon(1e-4));
+    }
+  }
+  matrix_f q_fixed;
+  fx.q_values(b.states, q_fixed);
+  double worst = 0;
+  for (std::size_t k = 0; k < gb.size(); ++k) {
+    const auto& q_ref = ref.online().forward(gb[k].state);
+    for (unsigned a = 0; a < n_out; ++a)
+      worst = std::max(worst,
+                       std::fabs(static_cast<double>(q_fixed(a, static_cast<Eigen::Index>(k)) - q_ref[a])));
+  }
+  INFO("worst |Q_fixed - Q_float| after 20 margin steps " << worst);
+  CHECK(worst < 0.01);
+}
+
+TEST_CASE("repeated large-margin steps on a demonstration batch make the expert's action the greedy one",
+          "[rl][fixed][margin]") {
+  fixed_backend<C> fx({0.9f, 23, true});
+  transition_batch b = random_batch(16, 29);
+  b.expert.assign(16, 1);
+  matrix_f q;
+  fx.q_values(b.states, q);
+  std::size_t agree_before = 0;
+  for (Eigen::Index j = 0; j < q.cols(); ++j) {
+    Eigen::Index best = 0;
+    q.col(j).maxCoeff(&best);
+    agree_before += static_cast<std::uint32_t>(best) == b.actions[static_cast<std::size_t>(j)] ? 1 : 0;
+  }
+  REQUIRE(agree_before < 16);  // the untrained network does not already drive like the expert
+  train_options o;
+  o.learning_rate = 0.02f;
+  o.margin = 0.8f;
+  o.margin_weight = 1.0f;
+  train_report r;
+  float first_margin = 0;
+  for (int step = 0; step < 300; ++step) {
+    fx.train(b, o, r);
+    if (step == 0) first_margin = r.margin_loss;
+  }
+  CHECK(first_margin > 0.1f);
+  CHECK(r.margin_loss < 0.05f * first_margin);
+  fx.q_values(b.states, q);
+  for (Eigen::Index j = 0; j < q.cols(); ++j) {
+    Eigen::Index best = 0;
+    q.col(j).maxCoeff(&best);
+    INFO("state " << j);
+    CHECK(static_cast<std::uint32_t>(best) == b.actions[static_cast<std::size_t>(j)]);
+  }
+  // Without expert flags the same options leave no margin term.
+  transition_batch plain = b;
+  plain.expert.clear();
+  CHECK(fx.train(plain, o).margin_loss == 0.0f);
 }
