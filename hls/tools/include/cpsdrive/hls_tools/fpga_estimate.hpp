@@ -110,9 +110,14 @@ struct fpga_estimate {
     for (unsigned l = 0; l < C::n_layers; ++l) c += backward_layer_cycles(l);
     return c;
   }
-  // Per transition: Q_online(s') and Q_target(s') for the target, Q_online(s) and backward.
+  // DQfD's large-margin choice on an expert transition (MarginArgmax): n_actions - 1 compare-selects
+  // of Q(s, a) + l(a_E, a) at II 1, each an add, a compare and a select, then J_E's subtraction.
+  // Adders and comparators only: no DSP. Counted for every transition (the schedule is static).
+  static constexpr unsigned margin_cycles() { return pipelined(C::dims[C::n_layers] - 1, 1, 3) + 1; }
+  // Per transition: Q_online(s') and Q_target(s') for the target, Q_online(s), the margin choice and
+  // backward.
   static constexpr unsigned per_sample_cycles() {
-    return 3 * (forward_cycles() + argmax_cycles()) + backward_cycles() + 4;
+    return 3 * (forward_cycles() + argmax_cycles()) + margin_cycles() + backward_cycles() + 4;
   }
   // Every parameter once per optimizer pass (velocity, then weights), II 1.
   static constexpr unsigned parameter_pass_cycles() {
@@ -166,7 +171,7 @@ struct fpga_estimate {
   static constexpr unsigned batch_buffer_bram() {
     const unsigned n_in = C::dims[0];
     return 2 * bram18_for(C::max_batch * n_in, C::in_t::width) + bram18_for(C::max_batch, 32) +
-           bram18_for(C::max_batch, C::reward_t::width) + bram18_for(C::max_batch, 8);
+           bram18_for(C::max_batch, C::reward_t::width) + 2 * bram18_for(C::max_batch, 8);  // done, expert
   }
   // Bits held in LUTRAM (the partitioned banks of the four network-shaped tensors).
   static constexpr unsigned tensor_lutram_bits(unsigned width) {
