@@ -1,7 +1,8 @@
 // ddqn_csim_tb.cpp - the Vitis-style C-simulation test bench of the DDQN accelerator.
 //
 // Drives the top function ddqn_top() exactly as the firmware will (load a weight image,
-// infer, train, soft-update) and compares every result with the float golden model. Prints a
+// infer, train, soft-update, train with DQfD's large-margin loss on demonstrations) and
+// compares every result with the float golden model. Prints a
 // short report with the worst mismatches and returns 0 only if every check passes, so
 // `csim_design` in Vitis HLS and CTest judge it the same way.
 //

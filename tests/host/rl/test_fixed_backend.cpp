@@ -372,3 +372,21 @@ TEST_CASE("repeated large-margin steps on a demonstration batch make the expert'
   plain.expert.clear();
   CHECK(fx.train(plain, o).margin_loss == 0.0f);
 }
+
+TEST_CASE("fixed back end with margin weight 0 trains bit-identically whether or not experts are flagged",
+          "[rl][fixed][margin]") {
+  fixed_backend<C> flagged({0.9f, 31, true}), plain({0.9f, 31, true});
+  transition_batch b = random_batch(24, 37);
+  transition_batch with_flags = b;
+  with_flags.expert.assign(24, 1);
+  train_options o;
+  o.learning_rate = 0.02f;
+  o.margin = 0.8f;  // margin_weight stays 0
+  for (int step = 0; step < 3; ++step) {
+    const train_report rf = flagged.train(with_flags, o);
+    const train_report rp = plain.train(b, o);
+    CHECK(rf.loss == rp.loss);
+    CHECK(rf.margin_loss == 0.0f);
+  }
+  CHECK(flagged.serialize() == plain.serialize());
+}

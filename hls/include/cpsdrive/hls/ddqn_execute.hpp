@@ -85,7 +85,8 @@ uint32_t ddqn_execute(ddqn_core<C>& core, const ddqn_call<C>& call,
 }
 
 // Without demonstrations: no expert flags and no margin output (the interface before the margin
-// term; call.margin_weight must then stay 0 for the step to be the plain one).
+// term). With no transition flagged the margin never applies, so the step is the plain one
+// whatever call.margin_weight holds.
 template <class C>
 uint32_t ddqn_execute(ddqn_core<C>& core, const ddqn_call<C>& call,
                       const typename C::in_t state[C::max_batch][C::dims[0]],
