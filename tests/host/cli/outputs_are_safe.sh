@@ -1,8 +1,9 @@
 #!/bin/sh
 # Output files as the commands treat them (issue 9, base/atomic_file.hpp's rule): a refused run of
-# any command that writes a file (drive, render, can-dump, can-bench, the C-sim bench) leaves an
-# existing output untouched, an unwritable output is an error naming it, a replaced file keeps its mode, a FIFO stays a FIFO and gets
-# the data, a directory is refused by name, and no temp file is ever left beside the output.
+# any command that writes a file (drive, render, record, eval, train, can-dump, can-bench, the C-sim
+# bench) leaves an existing output untouched, an unwritable output is an error naming it, a replaced
+# file keeps its mode, a FIFO stays a FIFO and gets the data, a directory is refused by name, and no
+# temp file is ever left beside the output.
 # Usage: outputs_are_safe.sh path/to/cpsdrive path/to/cpsdrive-hls-csim
 set -eu
 cpsdrive=$1
@@ -69,6 +70,11 @@ keeps 2 "$work/kept" "$cpsdrive" can-dump --seconds -1 --out "$work/kept"
 keeps 1 "$work/kept" "$cpsdrive" can-dump --interface nosuchcan9 --out "$work/kept"
 keeps 2 "$work/kept" "$cpsdrive" can-bench --round-trips 0 --json-file "$work/kept"
 keeps 1 "$work/kept" "$cpsdrive" can-bench --interface nosuchcan9 --round-trips 4 --json-file "$work/kept"
+keeps 2 "$work/kept" "$cpsdrive" record --steps 0 --out "$work/kept"
+keeps 2 "$work/kept" "$cpsdrive" record --weather fog,fog --out "$work/kept"
+keeps 2 "$work/kept" "$cpsdrive" eval --episodes 0 --untrained --csv "$work/kept"
+keeps 1 "$work/kept" "$cpsdrive" eval --weights "$work/no-such.img" --episodes 1 --csv "$work/kept"
+keeps 1 "$work/kept" "$cpsdrive" eval --weights "$work/kept" --episodes 1 --csv "$work/kept"
 keeps 2 "$work/kept" "$csim" --states 0 --dump "$work/kept"
 keeps 2 "$work/kept" "$csim" --perturb-golden 90000:1 --dump "$work/kept"
 mkdir "$work/frames"
@@ -79,6 +85,13 @@ for frame in frame_00000.png overview.png; do
   keeps 2 "$work/frames/$frame" "$cpsdrive" render --steps 5 --size 1x1 --out "$work/frames"
   keeps 2 "$work/frames/$frame" "$cpsdrive" render --steps 5 --every 0 --out "$work/frames"
 done
+
+# train refuses a bad line or unreadable demonstrations before it writes into --out.
+mkdir "$work/run"
+cp "$work/kept" "$work/run/weights.img"
+touch -d '2020-01-01 00:00:00' "$work/run/weights.img"
+keeps 2 "$work/run/weights.img" "$cpsdrive" train --steps 1000 --envs 0 --out "$work/run"
+keeps 1 "$work/run/weights.img" "$cpsdrive" train --steps 1000 --demos "$work/kept" --quiet --out "$work/run"
 
 # 6. Output files that cannot be written are errors that name the file: exit 1, never 0.
 # (The C-sim bench reports every check, this one too, on stdout: the name may be on either stream.)
@@ -92,6 +105,9 @@ write_fails /dev/full "$cpsdrive" drive --steps 5 --quiet --out /dev/full
 write_fails /dev/full "$csim" --states 3 --dump /dev/full
 write_fails "$work/kept/sub" "$cpsdrive" render --steps 5 --quiet --out "$work/kept/sub"
 write_fails "$work/no/such/dir/x.csv" "$cpsdrive" drive --steps 5 --quiet --out "$work/no/such/dir/x.csv"
+write_fails /dev/full "$cpsdrive" record --steps 50 --quiet --out /dev/full
+write_fails /dev/full "$cpsdrive" eval --untrained --episodes 1 --weather clear --max-steps 20 --q-episodes 0 --quiet \
+  --csv /dev/full
 
 no_temp_files || fail "temp files left: $(ls "$work")"
 echo "outputs_are_safe: ok"

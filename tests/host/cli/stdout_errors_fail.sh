@@ -29,6 +29,9 @@ expect_stdout_failure "$cpsdrive" drive --steps 20 --quiet --out "$work/d.csv"
 expect_stdout_failure "$cpsdrive" drive --steps 20 --quiet --json --out "$work/d.csv"
 expect_stdout_failure "$cpsdrive" render --steps 20 --every 10 --size 160x120 --quiet --out "$work/frames"
 expect_stdout_failure "$cpsdrive" can-encode --message SENSOR_EGO gear=4 speed=30
+expect_stdout_failure "$cpsdrive" record --steps 50 --quiet --out "$work/demos.bin"
+expect_stdout_failure "$cpsdrive" eval --untrained --episodes 1 --weather clear --max-steps 20 --q-episodes 2 --quiet
+expect_stdout_failure "$cpsdrive" train --steps 200 --learning-starts 50 --envs 2 --max-steps 50 --quiet --out "$work/run"
 expect_stdout_failure "$csim" --states 20
 expect_stdout_failure "$csim" --states 20 --json
 expect_stdout_failure "$estimate"

@@ -26,8 +26,11 @@ const std::vector<subcommand>& subcommands() {
       {"can-monitor", {"--interface", "--count", "--max-delta", "--json"}},
       {"can-replay", {"--interface", "--log", "--speed"}},
       {"drive", {"--track", "--seed", "--steps", "--out", "--json"}},
+      {"eval", {"--weights", "--untrained", "--network", "--backend", "--episodes", "--weather", "--json", "--csv"}},
+      {"record", {"--steps", "--weather", "--out", "--json"}},
       {"render", {"--steps", "--size", "--view", "--json"}},
       {"scr-server", {"--port", "--max-steps", "--gearbox", "--json"}},
+      {"train", {"--network", "--backend", "--algo", "--steps", "--demos", "--reward-scale", "--out", "--json"}},
   };
   return all;
 }
@@ -85,6 +88,9 @@ TEST_CASE("bad command lines exit 2 with the option and the value named on stder
       {{"drive", "--bogus"}, "cpsdrive drive: unknown option '--bogus'"},
       {{"render", "--bogus", "1"}, "cpsdrive render: unknown option '--bogus'"},
       {{"scr-server", "--bogus"}, "cpsdrive scr-server: unknown option '--bogus'"},
+      {{"train", "--bogus"}, "cpsdrive train: unknown option '--bogus'"},
+      {{"eval", "--bogus"}, "cpsdrive eval: unknown option '--bogus'"},
+      {{"record", "--bogus"}, "cpsdrive record: unknown option '--bogus'"},
       // missing values
       {{"can-bench", "--frames"}, "cpsdrive can-bench: --frames: needs a value"},
       {{"can-dump", "--count"}, "cpsdrive can-dump: --count: needs a value"},
@@ -94,6 +100,9 @@ TEST_CASE("bad command lines exit 2 with the option and the value named on stder
       {{"drive", "--steps"}, "cpsdrive drive: --steps: needs a value"},
       {{"render", "--every"}, "cpsdrive render: --every: needs a value"},
       {{"scr-server", "--seed"}, "cpsdrive scr-server: --seed: needs a value"},
+      {{"train", "--steps"}, "cpsdrive train: --steps: needs a value"},
+      {{"eval", "--episodes"}, "cpsdrive eval: --episodes: needs a value"},
+      {{"record", "--out"}, "cpsdrive record: --out: needs a value"},
       // out-of-range and malformed values
       {{"can-bench", "--blocks", "0"}, "cpsdrive can-bench: --blocks: value 0 not in range [1, 1000]"},
       {{"can-bench", "--round-trips", "3", "--blocks", "4"},
@@ -123,6 +132,20 @@ TEST_CASE("bad command lines exit 2 with the option and the value named on stder
        "cpsdrive scr-server: --bind: '999.1.1.1' is not an IPv4 or IPv6 address"},
       {{"scr-server", "--gearbox", "cvt"},
        "cpsdrive scr-server: --gearbox: unknown value 'cvt' (one of: manual, auto)"},
+      {{"train", "--envs", "0"}, "cpsdrive train: --envs: value 0 not in range [1, 1024]"},
+      {{"train", "--backend", "gpu"}, "cpsdrive train: --backend: unknown value 'gpu' (one of: float, fixed)"},
+      {{"train", "--demo-fraction", "1"}, "cpsdrive train: --demo-fraction: value 1 not in range [0, 0.99]"},
+      {{"train", "--backend", "fixed", "--n-step", "3"},
+       "cpsdrive train: --backend fixed takes one discount per batch: use --n-step 1"},
+      {{"train", "--backend", "fixed", "--algo", "dqn"}, "cpsdrive train: --backend fixed computes Double DQN only"},
+      {{"eval", "--episodes", "0"}, "cpsdrive eval: --episodes: value 0 not in range [1, 1000000]"},
+      {{"eval", "--weather", "clear,snow"},
+       "cpsdrive eval: --weather: expected a comma-separated list of clear, rain, fog; got 'snow'"},
+      {{"eval", "--weather", "rain,rain"}, "cpsdrive eval: --weather: 'rain' is listed twice"},
+      {{"eval"}, "cpsdrive eval: give exactly one of --weights FILE and --untrained"},
+      {{"eval", "--untrained", "--weights", "w.img"}, "cpsdrive eval: give exactly one of --weights FILE and --untrained"},
+      {{"record", "--steps", "0"}, "cpsdrive record: --steps: must be at least 1"},
+      {{"record", "--steer-level", "0"}, "cpsdrive record: --steer-level: value 0 not in range [0.001, 1]"},
       // repeated options and flags, positionals where none are allowed, missing required options
       {{"drive", "--steps", "5", "--steps=6"}, "cpsdrive drive: --steps: given more than once"},
       {{"render", "--quiet", "--quiet"}, "cpsdrive render: --quiet: given more than once"},
