@@ -54,6 +54,24 @@ rl::train_options adam_options() {
   return o;
 }
 
+// The largest |central finite difference - backprop| over every weight of L's online net, for the loss
+// of batch b against targets y (the gradient must have been computed for the same point first).
+double worst_gradient_error(rl::ddqn_learner<double>& L, const rl::basic_transition_batch<double>& b,
+                            const Eigen::VectorXd& y, rl::td_loss loss, const Eigen::VectorXd& g) {
+  Eigen::VectorXd& w = L.online().params();
+  double worst = 0;
+  for (Eigen::Index k = 0; k < w.size(); ++k) {
+    const double keep = w[k], h = 1e-6;
+    w[k] = keep + h;
+    const double up = L.loss_and_gradient(b, y, loss);
+    w[k] = keep - h;
+    const double down = L.loss_and_gradient(b, y, loss);
+    w[k] = keep;
+    worst = std::max(worst, std::abs((up - down) / (2 * h) - g[k]));
+  }
+  return worst;
+}
+
 }  // namespace
 
 TEST_CASE("double dqn and dqn targets differ as hand computed on a tiny network", "[rl]") {
@@ -96,17 +114,7 @@ TEST_CASE("backprop gradient matches finite differences in double", "[rl]") {
     L.targets(b, rl::td_target::double_dqn, y);
     L.loss_and_gradient(b, y, loss);
     const Eigen::VectorXd g = L.gradient();
-    Eigen::VectorXd& w = L.online().params();
-    double worst = 0;
-    for (Eigen::Index k = 0; k < w.size(); ++k) {
-      const double keep = w[k], h = 1e-6;
-      w[k] = keep + h;
-      const double up = L.loss_and_gradient(b, y, loss);
-      w[k] = keep - h;
-      const double down = L.loss_and_gradient(b, y, loss);
-      w[k] = keep;
-      worst = std::max(worst, std::abs((up - down) / (2 * h) - g[k]));
-    }
+    const double worst = worst_gradient_error(L, b, y, loss, g);
     INFO("worst |numeric - backprop| " << worst);
     CHECK(worst < 1e-7);
     CHECK(g.norm() > 1e-3);  // not a vacuous check
@@ -273,18 +281,7 @@ TEST_CASE("the large-margin demonstration loss matches finite differences and it
   L.targets(b, rl::td_target::double_dqn, y);
   const double with_margin = L.loss_and_gradient(b, y, rl::td_loss::huber);
   const Eigen::VectorXd g = L.gradient();
-  Eigen::VectorXd& w = L.online().params();
-  double worst = 0;
-  for (Eigen::Index k = 0; k < w.size(); ++k) {
-    const double keep = w[k], h = 1e-6;
-    w[k] = keep + h;
-    const double up = L.loss_and_gradient(b, y, rl::td_loss::huber);
-    w[k] = keep - h;
-    const double down = L.loss_and_gradient(b, y, rl::td_loss::huber);
-    w[k] = keep;
-    worst = std::max(worst, std::abs((up - down) / (2 * h) - g[k]));
-  }
-  CHECK(worst < 1e-6);
+  CHECK(worst_gradient_error(L, b, y, rl::td_loss::huber, g) < 1e-6);
   // The margin term by hand: lambda / B * sum over experts of max_a [Q + l] - Q(a_E).
   rl::mlp<double>::workspace ws;
   const Eigen::MatrixXd q = L.online().forward(b.states, ws);

@@ -35,13 +35,8 @@ transition_batch bench_batch(std::size_t n) {
   return b;
 }
 
-void BM_trainer_update_float(benchmark::State& state) {
-  float_backend_config c;
-  c.n_inputs = C::dims[0];
-  c.n_actions = C::dims[C::n_layers];
-  c.hidden = {C::dims[1], C::dims[2]};
-  c.seed = 1;
-  float_backend backend(c);
+// One update (train + soft target update) per iteration, on the same batch.
+void run_updates(benchmark::State& state, q_backend& backend) {
   const transition_batch b = bench_batch(static_cast<std::size_t>(state.range(0)));
   train_options o;
   train_report r;
@@ -52,16 +47,19 @@ void BM_trainer_update_float(benchmark::State& state) {
   }
 }
 
+void BM_trainer_update_float(benchmark::State& state) {
+  float_backend_config c;
+  c.n_inputs = C::dims[0];
+  c.n_actions = C::dims[C::n_layers];
+  c.hidden = {C::dims[1], C::dims[2]};
+  c.seed = 1;
+  float_backend backend(c);
+  run_updates(state, backend);
+}
+
 void BM_trainer_update_fixed(benchmark::State& state) {
   fixed_backend<C> backend({0.9f, 1, false});  // no diagnostics: the kernel's work only
-  const transition_batch b = bench_batch(static_cast<std::size_t>(state.range(0)));
-  train_options o;
-  train_report r;
-  for (auto _ : state) {
-    backend.train(b, o, r);
-    backend.update_target(tau);
-    benchmark::DoNotOptimize(r.loss);
-  }
+  run_updates(state, backend);
 }
 
 }  // namespace
