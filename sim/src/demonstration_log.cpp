@@ -6,7 +6,6 @@
 
 #include "cpsdrive/base/atomic_file.hpp"
 
-
 namespace cpsdrive::sim {
 
 std::string demonstration_csv_header() {
@@ -36,8 +35,8 @@ demonstration_summary record_demonstration(platoon_env& env, reference_driver& d
     std::fprintf(f, "%d,%.2f", k, st.time_s - control_step_s);
     for (float v : obs) std::fprintf(f, ",%.7g", static_cast<double>(v));
     std::fprintf(f, ",%.6g,%.6g,%.6g,%d,%.9g,%.6g,%.6g,%d,%.6g,%.3f,%d,%d\n", c.steer, c.throttle, c.brake,
-                 nearest_action(c, env.config().actions), r.reward, r.info.speed_mps, r.info.gap_m, r.info.lane,
-                 st.ego_projection.offset_m, st.ego_projection.s_m, r.info.collision ? 1 : 0,
+                 nearest_action(c, env.config().actions), r.reward, r.info.speed_mps, r.info.gap_m,
+                 r.info.lane, st.ego_projection.offset_m, st.ego_projection.s_m, r.info.collision ? 1 : 0,
                  r.info.off_road ? 1 : 0);
     obs = r.obs;
     ++summary.steps;

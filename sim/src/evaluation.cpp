@@ -76,8 +76,9 @@ evaluated_episode evaluate_episode(platoon_env& env, const controls_policy& poli
 
 evaluated_episode evaluate_episode(platoon_env& env, const discrete_policy& policy,
                                    reference_driver& reference, std::uint64_t seed) {
-  return run_episode(env, reference, seed,
-                     [&] { return action_to_controls(policy(env.current_observation()), env.config().actions); });
+  return run_episode(env, reference, seed, [&] {
+    return action_to_controls(policy(env.current_observation()), env.config().actions);
+  });
 }
 
 evaluation_result evaluate_policy(platoon_env& env, const discrete_policy& policy,

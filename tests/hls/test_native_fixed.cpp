@@ -419,8 +419,8 @@ TEST_CASE("an AP_SAT_SYM right operand at its most negative code compares as -ma
 TEST_CASE("unsigned types, ap_int / ap_uint, and operations with unsigned", "[hls][fixed]") {
   const ufixed<8, 4> u(15.9375);  // max: raw 255
   REQUIRE(u.raw() == 255);
-  REQUIRE(ufixed<8, 4>(-1.0).raw() == 0xF0);                       // wraps: low 8 bits of -16
-  REQUIRE(ufixed<8, 4, AP_TRN, AP_SAT>(-1.0).raw() == 0);           // saturates to 0
+  REQUIRE(ufixed<8, 4>(-1.0).raw() == 0xF0);               // wraps: low 8 bits of -16
+  REQUIRE(ufixed<8, 4, AP_TRN, AP_SAT>(-1.0).raw() == 0);  // saturates to 0
   REQUIRE(ufixed<8, 4, AP_TRN, AP_SAT>(100.0).raw() == 255);
   auto s = u + fixed<8, 4>(-1.0);  // <max(4 + 1, 4) + 1 + 4, 6> signed
   STATIC_REQUIRE(decltype(s)::width == 10);
@@ -460,9 +460,9 @@ TEST_CASE("division has ap_fixed's result type and truncates toward zero", "[hls
 }
 
 TEST_CASE("bitwise operators work on the aligned raw bits", "[hls][fixed]") {
-  const fixed<8, 4> a(1.5);   // 0001.1000
+  const fixed<8, 4> a(1.5);    // 0001.1000
   const fixed<8, 2> b(-0.75);  // 11.010000 -> aligned to 6 fraction bits
-  auto r = a & b;  // <max(4, 2) + max(4, 6), 4> = <10, 4>
+  auto r = a & b;              // <max(4, 2) + max(4, 6), 4> = <10, 4>
   STATIC_REQUIRE(decltype(r)::width == 10);
   // a aligned: 96 (0b0001100000), b: -48 (0b1111010000); & = 0b0001000000 = 64 -> 1.0
   REQUIRE(r.to_double() == 1.0);
@@ -497,7 +497,7 @@ TEST_CASE("to_uint, to_int64, to_string in every radix and operator<<", "[hls][f
   // the top digit's high bit would otherwise read as a sign.
   REQUIRE(fixed<8, 4>(3.0).to_string() == "0b011");
   REQUIRE(fixed<8, 4>(-1.0625).to_string() == "0b11110.1111");  // radix 2: always the raw bits
-  REQUIRE(fixed<8, 4>(-1.0625).to_string(16) == "-0x1.1p0");   // signed: '-' and the magnitude
+  REQUIRE(fixed<8, 4>(-1.0625).to_string(16) == "-0x1.1p0");    // signed: '-' and the magnitude
   REQUIRE(fixed<8, 4>(-1.0625).to_string(16, false) == "0x1e.fp0");
   REQUIRE(fixed<8, 4>(-1.0625).to_string(8, false) == "0o36.74");  // 3-bit groups, last one padded
   REQUIRE(fixed<8, 4>(0.0).to_string(16) == "0x0");

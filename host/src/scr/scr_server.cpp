@@ -175,8 +175,7 @@ step_outcome scr_server::wait_for_init() {
   const auto deadline = clock_type::now() + options_.init_poll;
   while (const auto n = impl_->receive_until(deadline, stop_requested_)) {
     const std::string_view datagram(impl_->buf.data(), *n);
-    const scr::scr_init init =
-        *n > max_client_message_bytes ? scr::scr_init{} : scr::parse_init(datagram);
+    const scr::scr_init init = *n > max_client_message_bytes ? scr::scr_init{} : scr::parse_init(datagram);
     if (!init.accepted) {  // scr_server ignores anything that does not start with "SCR" here
       count(garbage_);
       continue;
@@ -267,8 +266,7 @@ step_outcome scr_server::tick() {
   if (options_.realtime) {
     // A fixed schedule (not 20 ms after each tick's start), so the average rate is 50 ticks/s; a late
     // tick is caught up, but never more than one period of backlog at once.
-    next_tick_ =
-        std::max(next_tick_ + scr::control_period, clock_type::now() - scr::control_period);
+    next_tick_ = std::max(next_tick_ + scr::control_period, clock_type::now() - scr::control_period);
     std::this_thread::sleep_until(next_tick_);
   }
   return step_outcome::ticked;

@@ -1,5 +1,5 @@
-// The scr_server session over real loopback UDP (host/include/cpsdrive/host/scr/scr_server.hpp). Most cases drive the
-// server one step() at a time in the test thread: the client queues its datagram first, so the
+// The scr_server session over real loopback UDP (host/include/cpsdrive/host/scr/scr_server.hpp). Most cases
+// drive the server one step() at a time in the test thread: the client queues its datagram first, so the
 // server finds it within its answer timeout deterministically, whatever the machine's load. The
 // threaded cases check run()/stop() and a silent client. Timing assertions are one-sided (the
 // server went on, it did not block) rather than exact wall times.

@@ -17,9 +17,9 @@
 #include <memory>
 #include <string>
 
-#include "cpsdrive/sim/conditions.hpp"
 #include "cpsdrive/host/scr/scr_bridge.hpp"
 #include "cpsdrive/host/scr/scr_codec.hpp"
+#include "cpsdrive/sim/conditions.hpp"
 #include "cpsdrive/sim/world.hpp"
 
 namespace cpsdrive::host {
