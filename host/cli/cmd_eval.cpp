@@ -170,7 +170,7 @@ struct q_accuracy {
 
 q_accuracy measure_q_accuracy(const eval_options& o, const std::vector<sim::weather>& skies,
                               rl::q_backend& backend) {
-  rl::matrix_f s(static_cast<Eigen::Index>(backend.n_inputs()), 1), q;
+  rl::greedy_policy greedy(backend);
   double sum_q = 0, sum_g = 0;
   std::int64_t n = 0;
   const auto horizon = static_cast<std::size_t>(std::ceil(5.0 / (1.0 - std::min(o.gamma, 0.999))));
@@ -181,11 +181,8 @@ q_accuracy measure_q_accuracy(const eval_options& o, const std::vector<sim::weat
       std::vector<double> predicted, rewards;
       bool terminated = false;
       for (;;) {
-        for (Eigen::Index i = 0; i < s.rows(); ++i) s(i, 0) = obs[static_cast<std::size_t>(i)];
-        backend.q_values(s, q);
-        Eigen::Index a = 0;
-        for (Eigen::Index j = 1; j < q.rows(); ++j) a = q(j, 0) > q(a, 0) ? j : a;
-        predicted.push_back(q(a, 0) / o.reward_scale);  // in the env's reward units
+        const std::uint32_t a = greedy.act(obs.data());
+        predicted.push_back(greedy.q_values()(a, 0) / o.reward_scale);  // in the env's reward units
         const sim::step_result r = env.step(static_cast<int>(a));
         rewards.push_back(r.reward);
         obs = r.obs;

@@ -23,13 +23,21 @@ rl::backend_kind parse_backend(const std::string& name) {
 }
 
 namespace {
-std::string weather_list_problem(const std::string& text) {
-  std::vector<std::string> seen;
+// "clear,rain" -> {"clear", "rain"} (an empty item stays, so the check can name it).
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> items;
   std::size_t start = 0;
   for (;;) {
     const std::size_t comma = text.find(',', start);
-    const std::string item =
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return items;
+    start = comma + 1;
+  }
+}
+
+std::string weather_list_problem(const std::string& text) {
+  std::vector<std::string> seen;
+  for (const std::string& item : split_commas(text)) {
     if (!sim::parse_weather(item)) {
       std::string why = "expected a comma-separated list of clear, rain, fog; got '";
       why += item;
@@ -43,9 +51,8 @@ std::string weather_list_problem(const std::string& text) {
       return why;
     }
     seen.push_back(item);
-    if (comma == std::string::npos) return {};
-    start = comma + 1;
   }
+  return {};
 }
 }  // namespace
 
@@ -54,16 +61,11 @@ void weather_list_option(option_set& opts, std::string& value) {
                     weather_list_problem);
 }
 
+// Only called on text weather_list_problem accepted.
 std::vector<sim::weather> parse_weather_list(const std::string& text) {
   std::vector<sim::weather> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = text.find(',', start);
-    out.push_back(*sim::parse_weather(
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
-  }
+  for (const std::string& item : split_commas(text)) out.push_back(*sim::parse_weather(item));
+  return out;
 }
 
 void driving_task_options::add_options(option_set& opts) {

@@ -50,6 +50,8 @@ class greedy_policy {
  public:
   explicit greedy_policy(q_backend& backend) : backend_(backend), s_(backend.n_inputs(), 1) {}
   std::uint32_t act(const float* observation);
+  // The Q-values of the last act() (n_actions x 1).
+  const matrix_f& q_values() const { return q_; }
 
  private:
   q_backend& backend_;
