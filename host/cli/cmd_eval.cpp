@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -25,6 +26,10 @@ namespace {
 
 struct eval_options {
   std::string weights;
+  // "ddqn": the network's greedy policy; "reference-discrete": the reference driver's controls
+  // rounded to the nearest of the nine actions, driven in closed loop (the best a nine-action copy of
+  // the reference driver can score: the ceiling of behaviour similarity for any DDQN here).
+  std::string policy = "ddqn";
   std::uint64_t untrained_seed = 0;
   bool untrained = false;
   std::string backend = "float";
@@ -58,20 +63,35 @@ nlohmann::json metrics_json(const sim::aggregate_summary& a) {
           {"total_reward", a.total_reward.mean},
           {"timesteps", a.timesteps.mean},
           {"mean_speed_mps", a.mean_speed_mps.mean},
+          {"mean_leader_speed_mps", a.mean_leader_speed_mps.mean},
+          {"speed_ratio", a.speed_ratio.mean},
+          {"speed_ratio_sd", a.speed_ratio.std_dev},
           {"mean_time_headway_s", a.mean_time_headway_s.mean},
           {"mean_lane_centre_error_m", a.mean_lane_centre_error_m.mean}};
 }
 
 struct policy_results {
+  std::string label;  // the table's column heading
   std::vector<sim::aggregate_summary> per_weather;
   sim::aggregate_summary all;
   std::vector<sim::evaluated_episode> episodes;
+  // How the episodes ended (evaluated_episode::end -> count), per weather and over all.
+  std::vector<std::map<std::string, int>> ends_per_weather;
+  std::map<std::string, int> ends;
 };
+
+// {"truncated": n, "leader": n, "traffic": n, "off-road": n}: every key, zero counts included.
+nlohmann::json ends_json(const std::map<std::string, int>& counts) {
+  nlohmann::json j = {{"truncated", 0}, {"leader", 0}, {"traffic", 0}, {"off-road", 0}};
+  for (const auto& [end, n] : counts) j[end] = n;
+  return j;
+}
 
 template <class Policy>
 policy_results evaluate(const eval_options& o, const std::vector<sim::weather>& skies, const Policy& policy,
                         const std::string& who) {
   policy_results out;
+  out.label = who;
   sim::episode_aggregate all;
   progress_line progress("eval (" + who + "):", "episodes");
   const auto total = static_cast<std::int64_t>(skies.size()) * o.episodes;
@@ -85,7 +105,10 @@ policy_results evaluate(const eval_options& o, const std::vector<sim::weather>& 
                                                             if (!o.quiet) progress.update(++done, total);
                                                           });
     out.per_weather.push_back(r.aggregate);
+    out.ends_per_weather.emplace_back();
     for (const sim::evaluated_episode& e : r.episodes) {
+      ++out.ends_per_weather.back()[e.end];
+      ++out.ends[e.end];
       all.add_episode(e.summary);
       out.episodes.push_back(e);
     }
@@ -113,27 +136,31 @@ void print_table(const std::vector<sim::weather>& skies, const policy_results& a
       {"behaviour similarity", nullptr, &sim::aggregate_summary::behaviour_similarity, 3},
       {"distance (m)", nullptr, &sim::aggregate_summary::distance_m, 0},
       {"mean speed (m/s)", nullptr, &sim::aggregate_summary::mean_speed_mps, 2},
+      {"master car (m/s)", nullptr, &sim::aggregate_summary::mean_leader_speed_mps, 2},
+      {"speed / master's", nullptr, &sim::aggregate_summary::speed_ratio, 3},
       {"speed std (m/s)", nullptr, &sim::aggregate_summary::speed_std_mps, 3},
       {"total reward", nullptr, &sim::aggregate_summary::total_reward, 1},
       {"timesteps", nullptr, &sim::aggregate_summary::timesteps, 0}};
   const auto value = [](const sim::aggregate_summary& a, const row& r) {
     return r.plain ? a.*(r.plain) : (a.*(r.stat)).mean;
   };
+  // Columns as wide as their longest heading ("clear DDQN", "rain ref-discrete") plus a space.
+  const int w = static_cast<int>(agent.label.size()) + 7;
   std::cout << std::left << std::setw(22) << "metric";
-  for (const sim::weather w : skies) {
-    const std::string n(sim::weather_name(w));
-    std::cout << std::right << std::setw(11) << n + " DDQN" << (ref ? std::setw(10) : std::setw(0))
+  for (const sim::weather sky : skies) {
+    const std::string n(sim::weather_name(sky));
+    std::cout << std::right << std::setw(w) << n + " " + agent.label << (ref ? std::setw(10) : std::setw(0))
               << (ref ? n + " ref" : "");
   }
-  std::cout << std::right << std::setw(11) << "all DDQN" << (ref ? std::setw(10) : std::setw(0))
+  std::cout << std::right << std::setw(w) << "all " + agent.label << (ref ? std::setw(10) : std::setw(0))
             << (ref ? "all ref" : "") << "\n";
   for (const row& r : rows) {
     std::cout << std::left << std::setw(22) << r.name << std::right;
     for (std::size_t k = 0; k < skies.size(); ++k) {
-      std::cout << std::setw(11) << fixed(value(agent.per_weather[k], r), r.digits);
+      std::cout << std::setw(w) << fixed(value(agent.per_weather[k], r), r.digits);
       if (ref) std::cout << std::setw(10) << fixed(value(ref->per_weather[k], r), r.digits);
     }
-    std::cout << std::setw(11) << fixed(value(agent.all, r), r.digits);
+    std::cout << std::setw(w) << fixed(value(agent.all, r), r.digits);
     if (ref) std::cout << std::setw(10) << fixed(value(ref->all, r), r.digits);
     std::cout << "\n";
   }
@@ -143,17 +170,17 @@ void print_table(const std::vector<sim::weather>& skies, const policy_results& a
 std::string episodes_csv(const policy_results& agent, const policy_results* ref) {
   std::ostringstream s;
   s << "policy,seed,conditions,collided,timesteps,total_reward,distance_m,mean_speed_mps,speed_std_mps,"
-       "behaviour_similarity\n";
+       "behaviour_similarity,speed_ratio,end\n";
   s << std::setprecision(9);
   const auto rows = [&](const policy_results& p, const char* who) {
     for (const sim::evaluated_episode& e : p.episodes) {
       const sim::episode_summary& m = e.summary;
       s << who << "," << e.seed << ",\"" << e.conditions << "\"," << (m.collided ? 1 : 0) << ","
         << m.timesteps << "," << m.total_reward << "," << m.distance_m << "," << m.mean_speed_mps << ","
-        << m.speed_std_mps << "," << m.behaviour_similarity << "\n";
+        << m.speed_std_mps << "," << m.behaviour_similarity << "," << m.speed_ratio << "," << e.end << "\n";
     }
   };
-  rows(agent, "ddqn");
+  rows(agent, agent.label == "DDQN" ? "ddqn" : agent.label.c_str());
   if (ref) rows(*ref, "reference");
   return s.str();
 }
@@ -211,25 +238,45 @@ q_accuracy measure_q_accuracy(const eval_options& o, const std::vector<sim::weat
   return out;
 }
 
+// The reference driver rounded to the nine actions: its own instance, reset at every episode's start.
+policy_results evaluate_discrete_reference(const eval_options& o, const std::vector<sim::weather>& skies) {
+  sim::reference_driver driver{};
+  const sim::controls_policy rounded = [&](const sim::platoon_env& e) {
+    if (e.sim_world().state().step == 0) driver.reset(e.sim_world());
+    const int a = sim::nearest_action(driver.act(e.sim_world()), o.task.actions);
+    return sim::action_to_controls(a, o.task.actions);
+  };
+  return evaluate(o, skies, rounded, "ref-discrete");
+}
+
 int run_eval(const eval_options& o) {
-  if (o.weights.empty() == !o.untrained)
+  const bool network_policy = o.policy == "ddqn";
+  if (network_policy && o.weights.empty() == !o.untrained)
     throw usage_error("give exactly one of --weights FILE and --untrained");
+  if (!network_policy && (!o.weights.empty() || o.untrained))
+    throw usage_error("--policy " + o.policy + " takes no network (--weights, --untrained)");
   const std::vector<sim::weather> skies = parse_weather_list(o.weathers);
   rl::network_options net;
   net.network = parse_network(o.task.network);
   net.backend = parse_backend(o.backend);
   net.seed = o.untrained_seed;
-  std::unique_ptr<rl::q_backend> backend =
-      o.untrained ? rl::make_network(net)
-                  : rl::network_from_image(net, rl::read_network_image(net.network, o.weights),
-                                           "weight image '" + o.weights + "'");
-  rl::greedy_policy greedy(*backend);
-  const sim::discrete_policy policy = [&](const sim::observation& obs) {
-    return static_cast<int>(greedy.act(obs.data()));
-  };
+  std::unique_ptr<rl::q_backend> backend;
+  if (network_policy)
+    backend = o.untrained ? rl::make_network(net)
+                          : rl::network_from_image(net, rl::read_network_image(net.network, o.weights),
+                                                   "weight image '" + o.weights + "'");
 
   const auto started = std::chrono::steady_clock::now();
-  const policy_results agent = evaluate(o, skies, policy, "DDQN");
+  policy_results agent;
+  if (network_policy) {
+    rl::greedy_policy greedy(*backend);
+    const sim::discrete_policy policy = [&](const sim::observation& obs) {
+      return static_cast<int>(greedy.act(obs.data()));
+    };
+    agent = evaluate(o, skies, policy, "DDQN");
+  } else {
+    agent = evaluate_discrete_reference(o, skies);
+  }
   std::unique_ptr<policy_results> ref;
   if (!o.no_reference) {
     // The reference driver as the driver: its own instance, reset at every episode's first step.
@@ -240,14 +287,17 @@ int run_eval(const eval_options& o) {
     };
     ref = std::make_unique<policy_results>(evaluate(o, skies, reference, "reference"));
   }
-  const q_accuracy qa = o.q_episodes > 0 ? measure_q_accuracy(o, skies, *backend) : q_accuracy{};
+  const q_accuracy qa = backend && o.q_episodes > 0 ? measure_q_accuracy(o, skies, *backend) : q_accuracy{};
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!o.csv.empty()) base::write_file_atomically(o.csv, episodes_csv(agent, ref.get()), "eval --csv");
 
   if (o.json) {
     nlohmann::json doc = metrics_json(agent.all);
     doc["command"] = "eval";
-    doc["weights"] = o.untrained ? "untrained:" + std::to_string(o.untrained_seed) : o.weights;
+    doc["policy"] = o.policy;
+    doc["weights"] = !network_policy ? ""
+                     : o.untrained   ? "untrained:" + std::to_string(o.untrained_seed)
+                                     : o.weights;
     doc["network"] = o.task.network;
     doc["backend"] = o.backend;
     doc["seed_base"] = o.seed_base;
@@ -256,12 +306,18 @@ int run_eval(const eval_options& o) {
     doc["mean_discounted_return"] = qa.mean_discounted_return;
     doc["overestimation"] = qa.mean_predicted_q - qa.mean_discounted_return;
     doc["q_samples"] = qa.samples;
-    for (std::size_t k = 0; k < skies.size(); ++k)
+    doc["ends"] = ends_json(agent.ends);
+    for (std::size_t k = 0; k < skies.size(); ++k) {
       doc[std::string(sim::weather_name(skies[k]))] = metrics_json(agent.per_weather[k]);
+      doc[std::string(sim::weather_name(skies[k]))]["ends"] = ends_json(agent.ends_per_weather[k]);
+    }
     if (ref) {
       nlohmann::json r = metrics_json(ref->all);
-      for (std::size_t k = 0; k < skies.size(); ++k)
+      r["ends"] = ends_json(ref->ends);
+      for (std::size_t k = 0; k < skies.size(); ++k) {
         r[std::string(sim::weather_name(skies[k]))] = metrics_json(ref->per_weather[k]);
+        r[std::string(sim::weather_name(skies[k]))]["ends"] = ends_json(ref->ends_per_weather[k]);
+      }
       doc["reference"] = r;
     }
     print_json(doc);
@@ -285,6 +341,9 @@ command_runner setup_eval(CLI::App& app) {
       "...\n"
       "and the reference driver on the same seeds; prints the paper's metrics side by side.\n"
       "See docs/training.md.");
+  opts.choice("--policy", o->policy, {"ddqn", "reference-discrete"}, "P",
+              "ddqn: the network's greedy policy; reference-discrete: the reference driver rounded to the "
+              "nine actions (the ceiling of a nine-action imitation)");
   opts.text("--weights", o->weights, "FILE",
             "the accelerator's weight image (cpsdrive train writes weights.img)");
   opts.flag("--untrained", o->untrained, "an untrained network (from --init-seed) instead of --weights");

@@ -39,10 +39,15 @@ evaluated_episode run_episode(platoon_env& env, reference_driver& reference, std
     m.distance_m = std::max(0.0, st.ego.odometer_m - odometer);
     odometer = st.ego.odometer_m;
     m.speed_mps = std::max(0.0, st.ego.vx_mps);
+    m.leader_speed_mps = std::max(0.0, st.leader.vx_mps);
     m.reward = r.reward;
     m.gap_m = r.info.gap_m;
     m.lane_centre_offset_m = lane_centre_error_m(env.sim_world());
     metrics.add_step(m);
+    if (r.info.collision)
+      out.end = st.collided_car == 1 ? "leader" : "traffic";
+    else if (r.info.off_road)
+      out.end = "off-road";
     if (r.terminated || r.truncated) {
       out.terminated = r.terminated;
       break;

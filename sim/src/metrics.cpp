@@ -88,6 +88,8 @@ episode_metrics::episode_metrics(double headway_min_speed_mps, similarity_form f
 void episode_metrics::add_step(const metrics_step& s) {
   require(std::isfinite(s.distance_m) && s.distance_m >= 0.0, "step distance must be finite and >= 0");
   require(std::isfinite(s.speed_mps) && s.speed_mps >= 0.0, "speed must be finite and >= 0");
+  require(std::isfinite(s.leader_speed_mps) && s.leader_speed_mps >= 0.0,
+          "leader speed must be finite and >= 0");
   require(std::isfinite(s.reward), "reward must be finite");
   require(!std::isnan(s.gap_m) && s.gap_m >= 0.0, "gap must be >= 0 (+infinity = no car ahead)");
   require(std::isfinite(s.lane_centre_offset_m), "lane-centre offset must be finite");
@@ -97,6 +99,7 @@ void episode_metrics::add_step(const metrics_step& s) {
   total_reward_ += s.reward;
   distance_m_ += s.distance_m;
   speed_.add(s.speed_mps);
+  leader_speed_.add(s.leader_speed_mps);
   similarity_.add(similarity);
   if (std::isfinite(s.gap_m) && s.speed_mps >= headway_min_speed_mps_) headway_.add(s.gap_m / s.speed_mps);
   lane_error_.add(std::abs(s.lane_centre_offset_m));
@@ -114,6 +117,8 @@ episode_summary episode_metrics::summary() const {
   e.distance_m = distance_m_;
   e.mean_speed_mps = speed_.mean();
   e.speed_std_mps = speed_.population_std();
+  e.mean_leader_speed_mps = leader_speed_.mean();
+  e.speed_ratio = e.mean_leader_speed_mps > 0.0 ? e.mean_speed_mps / e.mean_leader_speed_mps : 0.0;
   e.behaviour_similarity = similarity_.mean();
   e.headway_samples = headway_.count();
   if (headway_.count() > 0) {
@@ -131,6 +136,8 @@ void episode_aggregate::add_episode(const episode_summary& e) {
   distance_.add(e.distance_m);
   mean_speed_.add(e.mean_speed_mps);
   speed_std_.add(e.speed_std_mps);
+  leader_speed_.add(e.mean_leader_speed_mps);
+  speed_ratio_.add(e.speed_ratio);
   similarity_.add(e.behaviour_similarity);
   if (e.headway_samples > 0) {
     mean_headway_.add(e.mean_time_headway_s);
@@ -149,6 +156,8 @@ aggregate_summary episode_aggregate::summary() const {
   a.distance_m = summarise(distance_);
   a.mean_speed_mps = summarise(mean_speed_);
   a.speed_std_mps = summarise(speed_std_);
+  a.mean_leader_speed_mps = summarise(leader_speed_);
+  a.speed_ratio = summarise(speed_ratio_);
   a.behaviour_similarity = summarise(similarity_);
   a.mean_time_headway_s = summarise(mean_headway_);
   a.min_time_headway_s = summarise(min_headway_);

@@ -497,9 +497,11 @@ void world::refresh_derived() {
   }
   const vehicle_box ego = ego_box();
   state_.collision = false;
-  for (const vehicle_box& b : boxes_) {
-    if (boxes_overlap(ego, b)) {
+  state_.collided_car = -1;
+  for (std::size_t k = 0; k < boxes_.size(); ++k) {
+    if (boxes_overlap(ego, boxes_[k])) {
       state_.collision = true;
+      state_.collided_car = static_cast<int>(k) + 1;  // boxes_: the leader, then traffic
       break;
     }
   }

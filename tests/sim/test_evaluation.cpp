@@ -41,6 +41,11 @@ TEST_CASE("the reference driver judged against itself: similarity 1, no collisio
           Approx(env.sim_world().config().max_episode_steps * 0.02 * 33.0).epsilon(0.15));
     CHECK(e.summary.mean_time_headway_s > 1.0);
     CHECK(e.summary.mean_lane_centre_error_m < 0.2);
+    // It follows the master car: its mean speed is the leader's to a few per cent.
+    CHECK(e.summary.mean_leader_speed_mps > 25.0);
+    CHECK(e.summary.speed_ratio == Approx(e.summary.mean_speed_mps / e.summary.mean_leader_speed_mps));
+    CHECK(std::abs(e.summary.speed_ratio - 1.0) < 0.1);
+    CHECK(e.end == "truncated");
   }
 }
 
@@ -61,7 +66,39 @@ TEST_CASE("a braking policy is unlike the reference and slower; a swerving one c
   const evaluation_result swerving = evaluate_policy(env, swerve, reference_driver_params{}, seeds);
   CHECK(swerving.aggregate.collision_rate == 1.0);
   CHECK(swerving.aggregate.timesteps.max < 1000);
-  for (const evaluated_episode& e : swerving.episodes) CHECK(e.terminated);
+  for (const evaluated_episode& e : swerving.episodes) {
+    CHECK(e.terminated);
+    CHECK(e.end == "off-road");
+  }
+  for (const evaluated_episode& e : braking.episodes) {
+    CHECK(e.end == "truncated");
+    // Braking from the start: far slower than the master car.
+    CHECK(e.summary.speed_ratio < 0.5);
+  }
+}
+
+TEST_CASE("full throttle in the lane rear-ends the master car and the end names it", "[sim][evaluation]") {
+  env_config cfg = short_episodes();
+  cfg.world.traffic_cars = 0;  // nothing but the leader to hit
+  platoon_env env{cfg};
+  reference_driver_params keep_lane{};
+  keep_lane.lane_changes = false;  // it would overtake
+  reference_driver steering{keep_lane};  // keeps the lane; the pedals are ours
+  const controls_policy ram = [&](const platoon_env& e) {
+    if (e.sim_world().state().step == 0) steering.reset(e.sim_world());
+    vehicle_controls c = steering.act(e.sim_world());
+    c.throttle = 1.0;
+    c.brake = 0.0;
+    return c;
+  };
+  const std::vector<std::uint64_t> seeds{11, 12};
+  const evaluation_result r = evaluate_policy(env, ram, reference_driver_params{}, seeds);
+  CHECK(r.aggregate.collision_rate == 1.0);
+  for (const evaluated_episode& e : r.episodes) {
+    CHECK(e.terminated);
+    CHECK(e.end == "leader");
+    CHECK(e.summary.speed_ratio > 1.0);
+  }
 }
 
 TEST_CASE("evaluation is deterministic per seed", "[sim][evaluation]") {

@@ -112,6 +112,30 @@ TEST_CASE("a hand-made episode gives the hand-worked metrics", "[metrics][episod
   CHECK(e.mean_lane_centre_error_m == Approx(0.15).margin(1e-12));
 }
 
+TEST_CASE("the speed ratio is the mean speed over the master car's mean speed", "[metrics][episode]") {
+  episode_metrics m;
+  // ego 30, 34 m/s (mean 32); leader 40, 40 -> ratio 0.8
+  for (const double v : {30.0, 34.0}) {
+    metrics_step s = step(v, 1.0, 0.0, {}, {}, inf, 0.0);
+    s.leader_speed_mps = 40.0;
+    m.add_step(s);
+  }
+  CHECK(m.summary().mean_leader_speed_mps == Approx(40.0).margin(1e-12));
+  CHECK(m.summary().speed_ratio == Approx(0.8).margin(1e-12));
+  // over episodes: ratios 0.8 and 1.2 -> 1.0; leader means 40 and 20 -> 30
+  episode_metrics n;
+  metrics_step s = step(24.0, 1.0, 0.0, {}, {}, inf, 0.0);
+  s.leader_speed_mps = 20.0;
+  n.add_step(s);
+  episode_aggregate agg;
+  agg.add_episode(m.summary());
+  agg.add_episode(n.summary());
+  CHECK(agg.summary().speed_ratio.mean == Approx(1.0).margin(1e-12));
+  CHECK(agg.summary().mean_leader_speed_mps.mean == Approx(30.0).margin(1e-12));
+  // a leader that never moved: no ratio (0), not a division by zero
+  CHECK(hand_episode().speed_ratio == 0.0);
+}
+
 TEST_CASE("a single colliding step marks the whole episode as collided", "[metrics][episode]") {
   episode_metrics m;
   m.add_step(step(10.0, 1.0, 0.0, {}, {}, inf, 0.0));
@@ -216,6 +240,9 @@ TEST_CASE("episode_metrics rejects impossible steps", "[metrics]") {
   CHECK_THROWS_AS(m.add_step(step(1.0, 0.0, std::nan(""), {}, {}, inf, 0.0)), std::invalid_argument);
   CHECK_THROWS_AS(m.add_step(step(1.0, 0.0, 0.0, {0.0, std::nan(""), 0.0}, {}, inf, 0.0)),
                   std::invalid_argument);
+  metrics_step backwards_leader = step(1.0, 0.0, 0.0, {}, {}, inf, 0.0);
+  backwards_leader.leader_speed_mps = -1.0;
+  CHECK_THROWS_AS(m.add_step(backwards_leader), std::invalid_argument);
   CHECK_THROWS_AS(episode_metrics(0.0), std::invalid_argument);
   // a rejected step leaves the accumulator untouched
   CHECK(m.summary().timesteps == 0);

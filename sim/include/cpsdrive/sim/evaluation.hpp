@@ -27,6 +27,9 @@ struct evaluated_episode {
   std::string conditions;  // describe(episode_conditions)
   episode_summary summary{};
   bool terminated = false;
+  // How it ended: "truncated" (time limit), "leader" (hit the master car), "traffic" (hit a traffic
+  // car), "off-road"; a collision is named before leaving the road when both happen in one step.
+  std::string end = "truncated";
 };
 
 struct evaluation_result {

@@ -63,6 +63,7 @@ struct metrics_step {
   driving_action reference_action;  // the human / reference driver's action in the same state
   double distance_m = 0.0;          // distance travelled during this step, >= 0
   double speed_mps = 0.0;           // ego speed at the end of the step, >= 0
+  double leader_speed_mps = 0.0;    // the platoon leader's (master car's) speed then, >= 0
   double reward = 0.0;
   double gap_m = std::numeric_limits<double>::infinity();  // to the car ahead; +infinity = none
   double lane_centre_offset_m = 0.0;                       // signed lateral offset from lane centre
@@ -75,6 +76,10 @@ struct episode_summary {
   double distance_m = 0.0;
   double mean_speed_mps = 0.0;
   double speed_std_mps = 0.0;         // population std over the episode's steps
+  double mean_leader_speed_mps = 0.0; // the master car's mean speed over the same steps
+  // mean_speed_mps / mean_leader_speed_mps (0 when the leader stood still throughout): the issue's
+  // "mean speed within 10% of the master car's" is |speed_ratio - 1| <= 0.1.
+  double speed_ratio = 0.0;
   double behaviour_similarity = 0.0;  // mean action_similarity over steps (0 if no steps)
   std::int64_t headway_samples = 0;   // steps with a car ahead and speed >= the headway threshold
   double mean_time_headway_s = std::numeric_limits<double>::infinity();  // +inf if no samples
@@ -100,6 +105,7 @@ class episode_metrics {
   double total_reward_ = 0.0;
   double distance_m_ = 0.0;
   running_stats speed_;
+  running_stats leader_speed_;
   running_stats similarity_;
   running_stats headway_;
   running_stats lane_error_;
@@ -122,6 +128,8 @@ struct aggregate_summary {
   stat_summary distance_m;
   stat_summary mean_speed_mps;
   stat_summary speed_std_mps;
+  stat_summary mean_leader_speed_mps;
+  stat_summary speed_ratio;
   stat_summary behaviour_similarity;
   // Over episodes that have headway samples only.
   stat_summary mean_time_headway_s;
@@ -137,7 +145,8 @@ class episode_aggregate {
 
  private:
   std::int64_t collided_ = 0;
-  running_stats timesteps_, total_reward_, distance_, mean_speed_, speed_std_, similarity_;
+  running_stats timesteps_, total_reward_, distance_, mean_speed_, speed_std_, leader_speed_, speed_ratio_,
+      similarity_;
   running_stats mean_headway_, min_headway_, lane_error_;
 };
 

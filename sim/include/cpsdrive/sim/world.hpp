@@ -105,6 +105,7 @@ struct world_state {
   track_projection leader_projection{};
   int platoon_lane_cut_ins = 0;  // sudden traffic lane changes into the platoon lane since reset
   bool collision = false;        // the ego's box overlaps another car's box (after the last step)
+  int collided_car = -1;         // which: 1 = the platoon leader, 2 + i = traffic car i, -1 = none
   bool off_road = false;         // |ego centre offset| > road half width (after the last step)
 };
 
