@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "cpsdrive/base/require.hpp"
+#include "cpsdrive/host/rl/byte_io.hpp"
 
 namespace cpsdrive::host::rl {
 
@@ -81,6 +82,35 @@ void cartpole_vector_env::step(const std::vector<std::uint32_t>& actions, vector
     }
     write_obs(e.s, out.obs, col);
   }
+}
+
+std::string cartpole_vector_env::save_state() const {
+  if (!started_) throw std::logic_error("cartpole_vector_env: save_state before reset");
+  byte_writer w("cartpole", 1);
+  w.put(static_cast<std::uint64_t>(envs_.size()));
+  for (const env& e : envs_) {
+    w.put(e.s);
+    w.put(e.elapsed);
+    w.put(e.rng.state());
+  }
+  return w.finish();
+}
+
+void cartpole_vector_env::restore_state(const std::string& bytes) {
+  byte_reader r(bytes, "cartpole", 1, "cartpole env state");
+  const auto n = r.get<std::uint64_t>("env count");
+  r.expect(n == envs_.size(),
+           "a state of " + std::to_string(n) + " envs, this run has " + std::to_string(envs_.size()));
+  std::vector<env> envs(envs_.size());
+  for (env& e : envs) {
+    e.s = r.get<cartpole_state>("pole state");
+    e.elapsed = r.get<unsigned>("elapsed steps");
+    r.expect(e.elapsed < C::max_episode_steps, "elapsed steps beyond the time limit");
+    e.rng = base::splitmix64(r.get<std::uint64_t>("reset stream"));
+  }
+  r.finish();
+  envs_ = std::move(envs);
+  started_ = true;
 }
 
 }  // namespace cpsdrive::host::rl

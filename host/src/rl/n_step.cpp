@@ -3,11 +3,14 @@
 #include <algorithm>
 
 #include "cpsdrive/base/require.hpp"
+#include "cpsdrive/host/rl/byte_io.hpp"
 
 namespace cpsdrive::host::rl {
 
 namespace {
 constexpr base::arg_check require{"cpsdrive::host::rl n_step_assembler"};
+constexpr const char* state_tag = "nstep";
+constexpr std::uint32_t state_version = 1;
 }
 
 n_step_assembler::n_step_assembler(std::size_t n_envs, unsigned n_inputs, unsigned n, double gamma)
@@ -53,6 +56,43 @@ void n_step_assembler::push(std::size_t env, const float* state, std::uint32_t a
   } else if (q.count == n_) {
     emit_oldest(q, next_state, false, out);
   }
+}
+
+std::string n_step_assembler::save_state() const {
+  byte_writer w(state_tag, state_version);
+  w.put(static_cast<std::uint64_t>(queues_.size()));
+  w.put(n_inputs_);
+  w.put(n_);
+  for (const queue& q : queues_) {
+    w.put(static_cast<std::uint64_t>(q.head));
+    w.put(static_cast<std::uint64_t>(q.count));
+    w.put_array(q.states.data(), q.states.size());
+    w.put_array(q.actions.data(), q.actions.size());
+    w.put_array(q.rewards.data(), q.rewards.size());
+  }
+  return w.finish();
+}
+
+void n_step_assembler::restore_state(const std::string& bytes) {
+  byte_reader r(bytes, state_tag, state_version, "n-step state");
+  const auto envs = r.get<std::uint64_t>("env count");
+  const auto inputs = r.get<unsigned>("inputs");
+  const auto n = r.get<unsigned>("n");
+  r.expect(envs == queues_.size() && inputs == n_inputs_ && n == n_,
+           "a state of " + std::to_string(envs) + " envs, " + std::to_string(inputs) + " inputs, n = " +
+               std::to_string(n) + "; this run has " + std::to_string(queues_.size()) + ", " +
+               std::to_string(n_inputs_) + ", " + std::to_string(n_));
+  std::vector<queue> queues = queues_;
+  for (queue& q : queues) {
+    q.head = static_cast<std::size_t>(r.get<std::uint64_t>("queue head"));
+    q.count = static_cast<std::size_t>(r.get<std::uint64_t>("queue length"));
+    r.expect(q.head < n_ && q.count < n_, "a queue position outside 0..n-1");
+    r.get_array(q.states.data(), q.states.size(), "queued states");
+    r.get_array(q.actions.data(), q.actions.size(), "queued actions");
+    r.get_array(q.rewards.data(), q.rewards.size(), "queued rewards");
+  }
+  r.finish();
+  queues_ = std::move(queues);
 }
 
 }  // namespace cpsdrive::host::rl

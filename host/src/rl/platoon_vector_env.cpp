@@ -10,7 +10,7 @@ namespace cpsdrive::host::rl {
 namespace {
 constexpr base::arg_check require{"cpsdrive::host::rl platoon_vector_env"};
 constexpr const char* state_tag = "platenv";
-constexpr std::uint32_t state_version = 1;
+constexpr std::uint32_t state_version = 2;  // 2: with the finished episodes not yet taken
 }  // namespace
 
 platoon_vector_env::platoon_vector_env(const sim::env_config& config, std::size_t n_envs, std::size_t threads)
@@ -97,6 +97,14 @@ std::string platoon_vector_env::save_state() const {
     w.put(t.episode_seed);
     w.put_array(t.actions.data(), t.actions.size());
   }
+  w.put(static_cast<std::uint64_t>(finished_.size()));
+  for (const platoon_episode_record& e : finished_) {
+    w.put(e.seed);
+    w.put(e.total_reward);
+    w.put(e.steps);
+    w.put(static_cast<std::uint8_t>((e.collision ? 1 : 0) | (e.off_road ? 2 : 0) | (e.truncated ? 4 : 0)));
+    w.put(e.mean_speed_mps);
+  }
   return w.finish();
 }
 
@@ -112,6 +120,22 @@ void platoon_vector_env::restore_state(const std::string& bytes) {
     t.actions = r.get_vector<std::uint8_t>(100'000'000, "episode actions");
     for (const std::uint8_t a : t.actions) r.expect(a < sim::env_action_count, "an action outside 0..8");
   }
+  const auto finished_count = r.get<std::uint64_t>("finished episode count");
+  r.expect(finished_count <= 100'000'000, "an impossible finished episode count");
+  std::vector<platoon_episode_record> finished;
+  for (std::uint64_t k = 0; k < finished_count; ++k) {
+    platoon_episode_record e;
+    e.seed = r.get<std::uint64_t>("finished episode seed");
+    e.total_reward = r.get<double>("finished episode return");
+    e.steps = r.get<int>("finished episode steps");
+    const auto flags = r.get<std::uint8_t>("finished episode flags");
+    r.expect(flags < 8 && e.steps > 0, "a finished episode record out of range");
+    e.collision = (flags & 1) != 0;
+    e.off_road = (flags & 2) != 0;
+    e.truncated = (flags & 4) != 0;
+    e.mean_speed_mps = r.get<double>("finished episode speed");
+    finished.push_back(e);
+  }
   r.finish();
   // Replay every env's episode: the same seed and actions give the same world, bit for bit. An episode
   // that ends early is a bad state: the previous one is replayed back, so a refused state changes nothing.
@@ -122,7 +146,7 @@ void platoon_vector_env::restore_state(const std::string& bytes) {
     throw;
   }
   tracks_ = std::move(tracks);
-  finished_.clear();
+  finished_ = std::move(finished);
   started_ = true;
 }
 

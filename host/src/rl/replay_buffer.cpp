@@ -4,11 +4,14 @@
 #include <cmath>
 
 #include "cpsdrive/base/require.hpp"
+#include "cpsdrive/host/rl/byte_io.hpp"
 
 namespace cpsdrive::host::rl {
 
 namespace {
 constexpr base::arg_check require{"cpsdrive::host::rl replay_buffer"};
+constexpr const char* state_tag = "replay";
+constexpr std::uint32_t state_version = 1;
 }
 
 replay_buffer::replay_buffer(const replay_config& c) : c_(c), rng_(c.seed) {
@@ -95,6 +98,94 @@ void replay_buffer::update_priorities(const std::vector<std::size_t>& indices,
     tree_->set(indices[i], p);
     max_priority_ = std::max(max_priority_, p);
   }
+}
+
+std::string replay_buffer::save_state() const {
+  byte_writer w(state_tag, state_version);
+  w.put(static_cast<std::uint64_t>(c_.capacity));
+  w.put(c_.n_inputs);
+  w.put(static_cast<std::uint8_t>(c_.prioritized ? 1 : 0));
+  w.put(static_cast<std::uint64_t>(size_));
+  w.put(static_cast<std::uint64_t>(next_));
+  w.put(rng_.state());
+  w.put(max_priority_);
+  const std::size_t floats = size_ * c_.n_inputs;  // slots [0, size) are the filled ones
+  w.put_array(states_.data(), floats);
+  w.put_array(next_states_.data(), floats);
+  w.put_array(actions_.data(), size_);
+  w.put_array(rewards_.data(), size_);
+  w.put_array(discounts_.data(), size_);
+  w.put_array(dones_.data(), size_);
+  if (tree_) {
+    std::vector<double> leaves(size_);
+    for (std::size_t i = 0; i < size_; ++i) leaves[i] = tree_->get(i);
+    w.put_array(leaves.data(), leaves.size());
+  }
+  return w.finish();
+}
+
+void replay_buffer::restore_state(const std::string& bytes) {
+  byte_reader r(bytes, state_tag, state_version, "replay buffer state");
+  const auto capacity = r.get<std::uint64_t>("capacity");
+  r.expect(capacity == c_.capacity, "a buffer of capacity " + std::to_string(capacity) + ", this one has " +
+                                        std::to_string(c_.capacity));
+  const auto inputs = r.get<unsigned>("inputs");
+  r.expect(inputs == c_.n_inputs,
+           "states of " + std::to_string(inputs) + " inputs, this buffer has " + std::to_string(c_.n_inputs));
+  const bool prioritized = r.get<std::uint8_t>("replay kind") != 0;
+  r.expect(prioritized == c_.prioritized, std::string("a ") + (prioritized ? "prioritized" : "uniform") +
+                                              " buffer, this one is " +
+                                              (c_.prioritized ? "prioritized" : "uniform"));
+  const auto size = r.get<std::uint64_t>("size");
+  const auto next = r.get<std::uint64_t>("write position");
+  r.expect(size <= capacity && next < capacity && (size == capacity || next == size),
+           "size and write position do not fit the capacity");
+  const auto rng = r.get<std::uint64_t>("sampling stream");
+  const auto max_priority = r.get<double>("largest priority");
+  r.expect(std::isfinite(max_priority) && max_priority > 0, "largest priority must be > 0");
+  // Read into new storage: a refused state leaves this buffer as it was.
+  const auto n = static_cast<std::size_t>(size);
+  matrix_f states, next_states;
+  states.setZero(c_.n_inputs, static_cast<Eigen::Index>(c_.capacity));
+  next_states.setZero(c_.n_inputs, static_cast<Eigen::Index>(c_.capacity));
+  r.get_array(states.data(), n * c_.n_inputs, "states");
+  r.get_array(next_states.data(), n * c_.n_inputs, "next states");
+  std::vector<std::uint32_t> actions(c_.capacity, 0);
+  std::vector<float> rewards(c_.capacity, 0.0f), discounts(c_.capacity, 0.0f);
+  std::vector<std::uint8_t> dones(c_.capacity, 0);
+  r.get_array(actions.data(), n, "actions");
+  r.get_array(rewards.data(), n, "rewards");
+  r.get_array(discounts.data(), n, "discounts");
+  r.get_array(dones.data(), n, "done flags");
+  std::vector<double> leaves;
+  if (c_.prioritized) {
+    leaves.assign(c_.capacity, 0.0);
+    r.get_array(leaves.data(), n, "priorities");
+    for (std::size_t i = 0; i < n; ++i)
+      r.expect(std::isfinite(leaves[i]) && leaves[i] >= 0, "a priority that is not finite and >= 0");
+  }
+  r.finish();
+  states_ = std::move(states);
+  next_states_ = std::move(next_states);
+  actions_ = std::move(actions);
+  rewards_ = std::move(rewards);
+  discounts_ = std::move(discounts);
+  dones_ = std::move(dones);
+  size_ = n;
+  next_ = static_cast<std::size_t>(next);
+  rng_ = base::splitmix64(rng);
+  max_priority_ = max_priority;
+  if (tree_) tree_->assign_leaves(leaves);
+}
+
+std::uint64_t replay_buffer::content_hash() const {
+  const auto bytes = [](const auto& v) {
+    return std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0]));
+  };
+  std::uint64_t h = fnv1a64(std::string_view(reinterpret_cast<const char*>(states_.data()),
+                                             size_ * c_.n_inputs * sizeof(float)));
+  h ^= fnv1a64(bytes(actions_)) * 3 + fnv1a64(bytes(rewards_)) * 5 + fnv1a64(bytes(discounts_)) * 7 + size_;
+  return h;
 }
 
 }  // namespace cpsdrive::host::rl

@@ -24,6 +24,16 @@ void sum_tree::set(std::size_t index, double priority) {
   for (i /= 2; i >= 1; i /= 2) nodes_[i] = nodes_[2 * i] + nodes_[2 * i + 1];
 }
 
+void sum_tree::assign_leaves(const std::vector<double>& leaves) {
+  require(leaves.size() == capacity_, "assign_leaves needs one priority per leaf");
+  for (std::size_t i = 0; i < capacity_; ++i) {
+    require(leaves[i] >= 0.0, "priority must be >= 0");
+    nodes_[leaves_ + i] = leaves[i];
+  }
+  for (std::size_t i = leaves_ + capacity_; i < 2 * leaves_; ++i) nodes_[i] = 0.0;
+  for (std::size_t i = leaves_ - 1; i >= 1; --i) nodes_[i] = nodes_[2 * i] + nodes_[2 * i + 1];
+}
+
 std::size_t sum_tree::find(double prefix) const {
   if (prefix < 0.0) prefix = 0.0;
   std::size_t i = 1;

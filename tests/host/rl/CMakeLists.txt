@@ -31,3 +31,8 @@ cpsdrive_add_expected_failure(rl_cartpole_bad_total LABEL rl
 
 # Demonstrations: recording, the file, the buffer, training with them.
 cpsdrive_add_catch_test(rl_demo_tests LABEL rl SOURCES test_demonstrations.cpp LIBS cpsdrive_host_rl_platoon)
+
+# Trainer checkpoints and resume, on both back ends (the fixed one and the platoon envs: all the
+# libraries).
+cpsdrive_add_catch_test(rl_checkpoint_tests LABEL rl SOURCES test_checkpoint.cpp
+  LIBS cpsdrive_host_rl_platoon cpsdrive_host_rl_fixed)

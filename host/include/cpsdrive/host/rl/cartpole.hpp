@@ -46,6 +46,8 @@ class cartpole_vector_env final : public vector_env {
   unsigned n_actions() const override { return 2; }
   void reset(const std::vector<std::uint64_t>& seeds, matrix_f& obs) override;
   void step(const std::vector<std::uint32_t>& actions, vector_step& out) override;
+  std::string save_state() const override;
+  void restore_state(const std::string& bytes) override;
 
   const cartpole_state& state(std::size_t i) const { return envs_[i].s; }
   void set_state(std::size_t i, const cartpole_state& s, unsigned elapsed_steps = 0) {

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "cpsdrive/host/rl/replay_buffer.hpp"
@@ -25,6 +26,11 @@ class n_step_assembler {
             bool terminated, bool truncated, replay_buffer& out);
 
   std::size_t pending(std::size_t env) const { return queues_[env].count; }
+
+  // Checkpoints: every queue's steps as bytes, and back (throws std::runtime_error naming the problem
+  // for a state of another shape or corrupt bytes, and then changes nothing).
+  std::string save_state() const;
+  void restore_state(const std::string& bytes);
 
  private:
   struct queue {

@@ -47,8 +47,9 @@ class platoon_vector_env final : public vector_env {
   // The envs' positions as bytes (per env: its seed stream, its episode seed and the actions so far),
   // and back: restore_state() replays every env's episode to the same step. Throws std::runtime_error
   // naming the problem for bytes that are not such a state for this many envs.
-  std::string save_state() const;
-  void restore_state(const std::string& bytes);
+  // The finished episodes not yet taken are part of the state.
+  std::string save_state() const override;
+  void restore_state(const std::string& bytes) override;
 
   sim::platoon_env& env(std::size_t i) { return batch_.env(i); }
 

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "cpsdrive/base/splitmix64.hpp"
@@ -57,6 +58,17 @@ class replay_buffer {
   bool done(std::size_t slot) const { return dones_[slot] != 0; }
   std::size_t write_position() const { return next_; }
   double priority(std::size_t slot) const { return tree_ ? tree_->get(slot) : 1.0; }
+
+  // Checkpoints: the stored transitions, the write position, the sampling stream and the priorities
+  // as bytes (byte_io.hpp), and back. restore_state() throws std::runtime_error naming the problem for
+  // a state of another capacity, input count or replay kind, or corrupt bytes, and then changes nothing.
+  std::string save_state() const;
+  void restore_state(const std::string& bytes);
+  // Only the sampling stream (a demonstration buffer is refilled from its file, not checkpointed).
+  std::uint64_t sampling_state() const { return rng_.state(); }
+  void set_sampling_state(std::uint64_t state) { rng_ = base::splitmix64(state); }
+  // FNV-1a of the stored transitions: tells a resumed run that it has the same demonstrations.
+  std::uint64_t content_hash() const;
 
  private:
   replay_config c_;

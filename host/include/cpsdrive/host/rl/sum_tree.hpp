@@ -20,6 +20,9 @@ class sum_tree {
   // The leaf whose cumulative range [sum of the leaves before it, + its priority) holds `prefix`
   // (clamped into [0, total)); leaves of priority 0 are never returned while total() > 0.
   std::size_t find(double prefix) const;
+  // Every leaf at once (leaves.size() == capacity), the sums rebuilt bottom-up: the same values set()
+  // would have left, since each parent is its children's sum either way (a checkpoint's restore).
+  void assign_leaves(const std::vector<double>& leaves);
 
  private:
   std::size_t capacity_, leaves_;  // leaves_: the power of two >= capacity

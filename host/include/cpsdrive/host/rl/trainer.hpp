@@ -7,10 +7,13 @@
 // Depends on the rl headers and base/ only.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cpsdrive/host/rl/q_backend.hpp"
@@ -77,6 +80,40 @@ struct trainer_hooks {
   std::function<void(const train_progress&)> on_progress;
   // Called every eval_interval env steps; returning true stops training early.
   std::function<bool(const train_progress&)> on_eval;
+};
+
+// The training loop as an object, so it can stop, be saved and go on: every piece of state a step
+// depends on (counters, the exploration stream, the replay buffer and its stream, the n-step queues, the
+// current observations, the episode returns, the demonstrations' sampling stream, the back end, the
+// envs) is in save_checkpoint(), and a trainer built with the same configuration and restored from it
+// continues bit for bit as the uninterrupted run (tested on both back ends).
+class dqn_trainer {
+ public:
+  // Checks the configuration (std::invalid_argument naming the field) and resets the envs.
+  dqn_trainer(q_backend& backend, vector_env& env, const trainer_config& config, trainer_hooks hooks = {});
+  ~dqn_trainer();
+  dqn_trainer(const dqn_trainer&) = delete;
+  dqn_trainer& operator=(const dqn_trainer&) = delete;
+
+  // Trains on until total_timesteps, until on_eval asks to stop, until env_steps reaches `until`, or
+  // until *stop is true (read once per vector step and pre-training step, so a signal handler may set
+  // it); returns the progress then. Stopping anywhere and calling run() again changes nothing.
+  train_progress run(std::uint64_t until = UINT64_MAX, const std::atomic<bool>* stop = nullptr);
+  // total_timesteps reached, or on_eval asked to stop.
+  bool finished() const;
+  const train_progress& progress() const;
+
+  // The whole run's state, with `user_data` (the caller's own, e.g. its logs) carried along; and back:
+  // restore_checkpoint() returns that user data. It throws std::runtime_error naming the problem for a
+  // corrupt or truncated checkpoint, one of another configuration (naming the first setting that
+  // differs), other demonstrations, or another back end / env shape, and then leaves the run as it was
+  // as far as the trainer's own state goes (the back end and the env check their parts first).
+  std::string save_checkpoint(std::string_view user_data = {}) const;
+  std::string restore_checkpoint(std::string_view bytes);
+
+ private:
+  struct loop;
+  std::unique_ptr<loop> loop_;
 };
 
 // Runs the training loop to total_timesteps (or until on_eval asks to stop); returns the last progress.

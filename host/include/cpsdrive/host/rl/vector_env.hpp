@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "cpsdrive/host/rl/q_backend.hpp"
@@ -29,6 +30,11 @@ class vector_env {
   virtual void reset(const std::vector<std::uint64_t>& seeds, matrix_f& obs) = 0;
   // One step of every env (actions[i] for env i), with auto-reset.
   virtual void step(const std::vector<std::uint32_t>& actions, vector_step& out) = 0;
+  // Checkpoints: every env's position mid-episode (and its random stream) as bytes, and back, so a
+  // resumed run steps on exactly as the uninterrupted one. restore_state() throws std::runtime_error
+  // naming the problem for bytes that are not such a state, and then changes nothing.
+  virtual std::string save_state() const = 0;
+  virtual void restore_state(const std::string& bytes) = 0;
 };
 
 }  // namespace cpsdrive::host::rl
