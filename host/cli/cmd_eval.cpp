@@ -17,6 +17,7 @@
 #include "cli/progress.hpp"
 #include "cli/rl_options.hpp"
 #include "cpsdrive/base/atomic_file.hpp"
+#include "cpsdrive/host/rl/driving_evaluation.hpp"
 #include "cpsdrive/host/rl/kernel_networks.hpp"
 #include "cpsdrive/sim/evaluation.hpp"
 #include "cpsdrive/sim/metrics.hpp"
@@ -70,14 +71,8 @@ nlohmann::json metrics_json(const sim::aggregate_summary& a) {
           {"mean_lane_centre_error_m", a.mean_lane_centre_error_m.mean}};
 }
 
-struct policy_results {
+struct policy_results : rl::weathers_evaluation {
   std::string label;  // the table's column heading
-  std::vector<sim::aggregate_summary> per_weather;
-  sim::aggregate_summary all;
-  std::vector<sim::evaluated_episode> episodes;
-  // How the episodes ended (evaluated_episode::end -> count), per weather and over all.
-  std::vector<std::map<std::string, int>> ends_per_weather;
-  std::map<std::string, int> ends;
 };
 
 // {"truncated": n, "leader": n, "traffic": n, "off-road": n}: every key, zero counts included.
@@ -87,33 +82,20 @@ nlohmann::json ends_json(const std::map<std::string, int>& counts) {
   return j;
 }
 
+rl::env_of_weather env_of(const eval_options& o) {
+  return [&o](sim::weather sky) { return o.task.env_config(sky); };
+}
+
 template <class Policy>
 policy_results evaluate(const eval_options& o, const std::vector<sim::weather>& skies, const Policy& policy,
                         const std::string& who) {
-  policy_results out;
-  out.label = who;
-  sim::episode_aggregate all;
   progress_line progress("eval (" + who + "):", "episodes");
-  const auto total = static_cast<std::int64_t>(skies.size()) * o.episodes;
-  std::int64_t done = 0;
-  for (const sim::weather sky : skies) {
-    sim::platoon_env env(o.task.env_config(sky));
-    std::vector<std::uint64_t> seeds;
-    for (int k = 0; k < o.episodes; ++k) seeds.push_back(o.seed_base + static_cast<std::uint64_t>(k));
-    const sim::evaluation_result r = sim::evaluate_policy(env, policy, sim::reference_driver_params{}, seeds,
-                                                          [&](std::size_t, std::size_t) {
-                                                            if (!o.quiet) progress.update(++done, total);
-                                                          });
-    out.per_weather.push_back(r.aggregate);
-    out.ends_per_weather.emplace_back();
-    for (const sim::evaluated_episode& e : r.episodes) {
-      ++out.ends_per_weather.back()[e.end];
-      ++out.ends[e.end];
-      all.add_episode(e.summary);
-      out.episodes.push_back(e);
-    }
-  }
-  out.all = all.summary();
+  policy_results out;
+  static_cast<rl::weathers_evaluation&>(out) =
+      rl::evaluate_weathers(env_of(o), skies, o.episodes, o.seed_base, policy, [&](std::int64_t done, std::int64_t total) {
+        if (!o.quiet) progress.update(done, total);
+      });
+  out.label = who;
   return out;
 }
 
@@ -185,59 +167,6 @@ std::string episodes_csv(const policy_results& agent, const policy_results* ref)
   return s.str();
 }
 
-// Overestimation (van Hasselt et al.'s measure): the network's Q(s_t, a_t) of the action it takes
-// against the discounted return it then really gets, G_t = sum_k gamma^k r_{t+k}, over greedy episodes.
-// G_t is only known where the episode goes on long enough: steps closer than the discount horizon
-// (5 / (1 - gamma) steps, gamma^h < 0.7%) to a truncation are left out; a terminated episode's
-// returns are complete to its end.
-struct q_accuracy {
-  double mean_predicted_q = 0, mean_discounted_return = 0;
-  std::int64_t samples = 0;
-};
-
-q_accuracy measure_q_accuracy(const eval_options& o, const std::vector<sim::weather>& skies,
-                              rl::q_backend& backend) {
-  rl::greedy_policy greedy(backend);
-  double sum_q = 0, sum_g = 0;
-  std::int64_t n = 0;
-  const auto horizon = static_cast<std::size_t>(std::ceil(5.0 / (1.0 - std::min(o.gamma, 0.999))));
-  for (const sim::weather sky : skies) {
-    sim::platoon_env env(o.task.env_config(sky));
-    for (int k = 0; k < o.q_episodes; ++k) {
-      sim::observation obs = env.reset(o.seed_base + static_cast<std::uint64_t>(k));
-      std::vector<double> predicted, rewards;
-      bool terminated = false;
-      for (;;) {
-        const std::uint32_t a = greedy.act(obs.data());
-        predicted.push_back(greedy.q_values()(a, 0) / o.reward_scale);  // in the env's reward units
-        const sim::step_result r = env.step(static_cast<int>(a));
-        rewards.push_back(r.reward);
-        obs = r.obs;
-        if (r.terminated || r.truncated) {
-          terminated = r.terminated;
-          break;
-        }
-      }
-      std::vector<double> g(rewards.size() + 1, 0.0);
-      for (std::size_t t = rewards.size(); t-- > 0;) g[t] = rewards[t] + o.gamma * g[t + 1];
-      const std::size_t usable =
-          terminated ? rewards.size() : (rewards.size() > horizon ? rewards.size() - horizon : 0);
-      for (std::size_t t = 0; t < usable; ++t) {
-        sum_q += predicted[t];
-        sum_g += g[t];
-        ++n;
-      }
-    }
-  }
-  q_accuracy out;
-  out.samples = n;
-  if (n > 0) {
-    out.mean_predicted_q = sum_q / static_cast<double>(n);
-    out.mean_discounted_return = sum_g / static_cast<double>(n);
-  }
-  return out;
-}
-
 // The reference driver rounded to the nine actions: its own instance, reset at every episode's start.
 policy_results evaluate_discrete_reference(const eval_options& o, const std::vector<sim::weather>& skies) {
   sim::reference_driver driver{};
@@ -269,11 +198,7 @@ int run_eval(const eval_options& o) {
   const auto started = std::chrono::steady_clock::now();
   policy_results agent;
   if (network_policy) {
-    rl::greedy_policy greedy(*backend);
-    const sim::discrete_policy policy = [&](const sim::observation& obs) {
-      return static_cast<int>(greedy.act(obs.data()));
-    };
-    agent = evaluate(o, skies, policy, "DDQN");
+    agent = evaluate(o, skies, rl::greedy_driving_policy(*backend), "DDQN");
   } else {
     agent = evaluate_discrete_reference(o, skies);
   }
@@ -287,7 +212,10 @@ int run_eval(const eval_options& o) {
     };
     ref = std::make_unique<policy_results>(evaluate(o, skies, reference, "reference"));
   }
-  const q_accuracy qa = backend && o.q_episodes > 0 ? measure_q_accuracy(o, skies, *backend) : q_accuracy{};
+  const rl::q_accuracy qa =
+      backend && o.q_episodes > 0
+          ? rl::measure_q_accuracy(*backend, env_of(o), skies, o.q_episodes, o.seed_base, o.gamma, o.reward_scale)
+          : rl::q_accuracy{};
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!o.csv.empty()) base::write_file_atomically(o.csv, episodes_csv(agent, ref.get()), "eval --csv");
 

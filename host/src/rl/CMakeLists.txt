@@ -42,7 +42,9 @@ if(CPSDRIVE_BUILD_BENCHMARKS)
   cpsdrive_warnings(cpsdrive-rl-bench)
 endif()
 
-# The driving task as the trainer's vector_env (platoon_vector_env.hpp): joins sim/ and the trainer.
-add_library(cpsdrive_host_rl_platoon STATIC platoon_vector_env.cpp demonstrations.cpp)
-target_link_libraries(cpsdrive_host_rl_platoon PUBLIC cpsdrive_host_rl cpsdrive_sim_env cpsdrive_sim_driver)
+# The driving task as the trainer's vector_env (platoon_vector_env.hpp), the demonstrations and the
+# evaluation over weathers (driving_evaluation.hpp): joins sim/ and the trainer.
+add_library(cpsdrive_host_rl_platoon STATIC platoon_vector_env.cpp demonstrations.cpp driving_evaluation.cpp)
+target_link_libraries(cpsdrive_host_rl_platoon PUBLIC cpsdrive_host_rl cpsdrive_host_rl_fixed cpsdrive_sim_env
+  cpsdrive_sim_driver)
 cpsdrive_warnings(cpsdrive_host_rl_platoon)
