@@ -10,9 +10,9 @@ target_link_libraries(cpsdrive_host_scr PUBLIC cpsdrive_sim_env cpsdrive_base PR
 cpsdrive_warnings(cpsdrive_host_scr)
 
 # The option checks the CLI subcommands share (on CLI11) and their --json output (nlohmann-json).
-add_library(cpsdrive_host_cli_args STATIC cli/args.cpp)
+add_library(cpsdrive_host_cli_args STATIC cli/args.cpp cli/config_file.cpp)
 target_include_directories(cpsdrive_host_cli_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cpsdrive_host_cli_args PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(cpsdrive_host_cli_args PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json cpsdrive_base)
 cpsdrive_warnings(cpsdrive_host_cli_args)
 
 # The `cpsdrive` executable: main.cpp dispatches to the subcommands, one file each

@@ -1,6 +1,10 @@
 #include "cli/args.hpp"
 
+#include "cli/config_file.hpp"
+#include "cpsdrive/base/read_file.hpp"
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iomanip>
@@ -146,6 +150,87 @@ void option_set::flag(const std::string& name, bool& value, const std::string& h
 void option_set::positionals(const std::string& name, std::vector<std::string>& values,
                              const std::string& type, const std::string& help) {
   app_.add_option(name, values, help)->type_name(type);
+}
+
+void option_set::config_file(std::string& path) {
+  app_.add_option("--config", path,
+                  "read options from FILE (\"name = value\" lines; options given here win; see docs/cli.md)")
+      ->type_name("FILE")
+      ->check(not_empty());
+}
+
+namespace {
+
+bool given_on_line(const std::vector<std::string>& args, const std::string& option) {
+  return std::any_of(args.begin() + 1, args.end(), [&](const std::string& a) {
+    return a == option || a.rfind(option + "=", 0) == 0;
+  });
+}
+
+// A flag takes no value (CLI11 2.1 gives flags a type size of 1 but expects no items).
+bool is_flag(const CLI::Option& o) { return o.get_items_expected_max() == 0; }
+
+}  // namespace
+
+std::vector<std::string> with_config_settings(const CLI::App& command, const std::vector<std::string>& args) {
+  if (command.get_option_no_throw("--config") == nullptr) return args;
+  std::string path;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--config" && i + 1 < args.size()) path = args[i + 1];
+    if (args[i].rfind("--config=", 0) == 0) path = args[i].substr(9);
+  }
+  if (path.empty()) return args;  // absent (or without a value: CLI11 says so)
+  std::string text;
+  try {
+    text = base::read_file(path, "--config '" + path + "'", std::size_t{1} << 20);
+  } catch (const std::runtime_error& e) {
+    throw usage_error(e.what());
+  }
+  const std::vector<config_setting> settings = parse_config_text(text, command.get_name(), path);
+  std::vector<std::string> out{args.front()};
+  for (const config_setting& s : settings) {
+    const std::string option = "--" + s.name;
+    const CLI::Option* o = command.get_option_no_throw(option);
+    if (o == nullptr || s.name == "config" || s.name == "help") {
+      throw usage_error(path + ":" + std::to_string(s.line) + ": unknown setting '" + s.name + "' (cpsdrive " +
+                        command.get_name() + " has no " + option + ")");
+    }
+    if (given_on_line(args, option)) continue;
+    if (is_flag(*o)) {
+      if (s.value != "true" && s.value != "false") {
+        throw usage_error(path + ":" + std::to_string(s.line) + ": '" + s.name + "' is a switch: true or false, not '" +
+                          s.value + "'");
+      }
+      if (s.value == "true") out.push_back(option);
+    } else {
+      out.push_back(option);
+      out.push_back(s.value);
+    }
+  }
+  out.insert(out.end(), args.begin() + 1, args.end());
+  return out;
+}
+
+std::string effective_config(const CLI::App& command, const std::vector<std::string>& except) {
+  std::string out = "# cpsdrive " + command.get_name() + " settings (read back with --config)\n[" +
+                    command.get_name() + "]\n";
+  for (const CLI::Option* o : command.get_options()) {
+    if (o->get_positional() || o->get_lnames().empty()) continue;
+    const std::string& name = o->get_lnames().front();
+    if (name == "help" || name == "config" || std::find(except.begin(), except.end(), name) != except.end())
+      continue;
+    std::string value;
+    if (is_flag(*o)) {
+      value = o->count() > 0 ? "true" : "false";
+    } else if (o->count() > 0) {
+      value = o->results().front();
+    } else {
+      value = o->get_default_str();
+      if (value.empty()) continue;  // no default and not given (e.g. --demos): nothing to say
+    }
+    out += config_line(name, value) + "\n";
+  }
+  return out;
 }
 
 }  // namespace cpsdrive::cli

@@ -68,6 +68,9 @@ class option_set {
                     const std::string& help, text_check check);
   // A flag: false unless given.
   void flag(const std::string& name, bool& value, const std::string& help);
+  // --config FILE: the command also reads its options from a file (config_file.hpp); main() splices the
+  // file's settings into the command line before parsing (with_config_settings below).
+  void config_file(std::string& path);
   // Positional arguments (e.g. can-encode's "signal=value" pairs), any number of them.
   void positionals(const std::string& name, std::vector<std::string>& values, const std::string& type,
                    const std::string& help);
@@ -75,5 +78,15 @@ class option_set {
  private:
   CLI::App& app_;
 };
+
+// The command line after the program name (args[0] is the command): when the command has --config
+// and it is given, the file's settings are inserted after args[0] as options, except those the command
+// line gives itself (it wins). Throws usage_error naming the file (and line) for an unreadable file, a
+// malformed line, or a setting the command does not have.
+std::vector<std::string> with_config_settings(const CLI::App& command, const std::vector<std::string>& args);
+
+// Every option of the parsed command (but --config, --help and the output switches listed in `except`)
+// as a configuration file that `--config` reads back to the same settings.
+std::string effective_config(const CLI::App& command, const std::vector<std::string>& except);
 
 }  // namespace cpsdrive::cli

@@ -3,8 +3,11 @@
 // weight image (weights.img), the back end's whole state (backend.state), one row per finished
 // episode (episodes.csv), the progress samples (progress.csv) and a summary (train.json). See
 // docs/training.md.
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <limits>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -17,6 +20,9 @@
 #include "cli/json_output.hpp"
 #include "cli/rl_options.hpp"
 #include "cpsdrive/base/atomic_file.hpp"
+#include "cpsdrive/base/read_file.hpp"
+#include "cpsdrive/host/rl/byte_io.hpp"
+#include "cpsdrive/host/rl/driving_evaluation.hpp"
 #include "cpsdrive/host/rl/demonstrations.hpp"
 #include "cpsdrive/host/rl/kernel_networks.hpp"
 #include "cpsdrive/host/rl/platoon_vector_env.hpp"
@@ -59,10 +65,26 @@ struct train_cli {
   double reward_scale = 0.01;
   double margin = 0.8;
   double margin_weight = 1.0;
+  std::uint64_t eval_every = 200'000;  // validation every N env steps (0 = none: the last network is kept)
+  int eval_episodes = 10;             // per weather
+  int eval_q_episodes = 2;            // per weather, for the overestimation measure
+  std::uint64_t eval_seed_base = 2'000'000;
+  std::uint64_t checkpoint_every = 0;  // env steps (0 = only when interrupted)
+  std::string resume;
+  std::string config;
   std::string out = "train-out";
   bool quiet = false;
   bool json = false;
 };
+
+// The settings that do not change what is trained (where it goes, how it is shown, how it is run):
+// left out of the resume check, so a run may be resumed into another folder or with more threads.
+const std::vector<std::string> presentation_settings{"out", "quiet", "json", "threads", "checkpoint-every",
+                                                     "resume"};
+
+// Set by SIGINT / SIGTERM; the trainer reads it once per step.
+std::atomic<bool> interrupted{false};
+extern "C" void on_interrupt(int) { interrupted.store(true, std::memory_order_relaxed); }
 
 rl::trainer_config trainer_config_of(const train_cli& c, rl::backend_kind backend) {
   rl::trainer_config t;
@@ -94,6 +116,7 @@ rl::trainer_config trainer_config_of(const train_cli& c, rl::backend_kind backen
   t.train.margin = static_cast<float>(c.margin);
   t.train.margin_weight = c.demos.empty() ? 0.0f : static_cast<float>(c.margin_weight);
   t.progress_interval = std::max<std::uint64_t>(c.envs, c.steps / 200);
+  t.eval_interval = c.eval_every;
   if (backend == rl::backend_kind::fixed_kernel) {
     // What the kernel fixes (fixed_backend.hpp refuses anything else, by name).
     if (t.train.target != rl::td_target::double_dqn)
@@ -123,7 +146,73 @@ std::string describe_progress(const rl::train_progress& p, std::uint64_t total) 
   return s.str();
 }
 
-int run_train(train_cli& c) {
+// Validation: fewer collisions first, then the closer behaviour (the two bars).
+struct validation_score {
+  double collision_rate = 2.0;  // worse than any real one
+  double behaviour_similarity = 0.0;
+  bool better_than(const validation_score& o) const {
+    return collision_rate < o.collision_rate ||
+           (collision_rate == o.collision_rate && behaviour_similarity > o.behaviour_similarity);
+  }
+};
+
+// What the command itself accumulates (logs, the best network so far): carried in the checkpoint.
+struct run_logs {
+  std::string settings;  // effective_config without presentation_settings: a resume must match it
+  std::ostringstream episodes_csv, progress_csv, validation_csv;
+  std::uint64_t episode = 0;
+  validation_score best;
+  std::uint64_t best_env_steps = 0;
+  std::string best_metrics;  // JSON of the best validation
+  std::vector<std::int32_t> best_image;
+
+  std::string save() const {
+    rl::byte_writer w("trainlog", 1);
+    const auto text = [&w](const std::string& t) { w.put_array(t.data(), t.size()); };
+    text(settings);
+    text(episodes_csv.str());
+    text(progress_csv.str());
+    text(validation_csv.str());
+    w.put(episode);
+    w.put(best.collision_rate);
+    w.put(best.behaviour_similarity);
+    w.put(best_env_steps);
+    text(best_metrics);
+    w.put_array(best_image.data(), best_image.size());
+    return w.finish();
+  }
+  void restore(const std::string& bytes, const std::string& checkpoint) {
+    rl::byte_reader r(bytes, "trainlog", 1, "checkpoint '" + checkpoint + "' (the command's logs)");
+    const auto text = [&r](std::string_view field) {
+      const std::vector<char> v = r.get_vector<char>(std::size_t{1} << 36, field);
+      return std::string(v.begin(), v.end());
+    };
+    const std::string saved = text("settings");
+    if (saved != settings) {
+      std::istringstream a(saved), b(settings);
+      std::string la, lb;
+      while (std::getline(a, la) && std::getline(b, lb) && la == lb) {
+      }
+      throw usage_error("--resume '" + checkpoint + "': written with other settings: the checkpoint has '" + la +
+                        "', this run '" + lb + "'");
+    }
+    episodes_csv.str(text("episodes.csv"));
+    episodes_csv.seekp(0, std::ios::end);
+    progress_csv.str(text("progress.csv"));
+    progress_csv.seekp(0, std::ios::end);
+    validation_csv.str(text("validation.csv"));
+    validation_csv.seekp(0, std::ios::end);
+    episode = r.get<std::uint64_t>("episode count");
+    best.collision_rate = r.get<double>("best collision rate");
+    best.behaviour_similarity = r.get<double>("best behaviour similarity");
+    best_env_steps = r.get<std::uint64_t>("best step");
+    best_metrics = text("best metrics");
+    best_image = r.get_vector<std::int32_t>(std::size_t{1} << 24, "best weights");
+    r.finish();
+  }
+};
+
+int run_train(train_cli& c, const CLI::App& app) {
   rl::network_options net;
   net.network = parse_network(c.task.network);
   net.backend = parse_backend(c.backend);
@@ -143,6 +232,8 @@ int run_train(train_cli& c) {
   std::filesystem::create_directories(out, ec);
   if (ec || !std::filesystem::is_directory(out))
     throw std::runtime_error("--out '" + c.out + "': cannot create the folder");
+  std::string resume_bytes;
+  if (!c.resume.empty()) resume_bytes = base::read_file(c.resume, "--resume '" + c.resume + "'");
 
   // Demonstrations into their own buffer (read and checked before any training starts).
   std::unique_ptr<rl::replay_buffer> demo_buffer;
@@ -161,35 +252,112 @@ int run_train(train_cli& c) {
   }
   std::unique_ptr<rl::q_backend> backend = rl::make_network(net);
   rl::platoon_vector_env env(env_config, c.envs, c.threads);
-  std::ostringstream episodes_csv, progress_csv;
-  episodes_csv << "episode,env_steps,seed,total_reward,steps,collision,off_road,truncated,mean_speed_mps\n";
-  progress_csv
+  run_logs logs;
+  logs.settings = effective_config(app, presentation_settings);
+  logs.episodes_csv << "episode,env_steps,seed,total_reward,steps,collision,off_road,truncated,mean_speed_mps\n";
+  logs.progress_csv
       << "env_steps,gradient_steps,episodes,epsilon,recent_mean_return,steps_per_second,td_loss,q_mean\n";
-  std::uint64_t episode = 0;
-  rl::train_progress last;
+  logs.validation_csv << "env_steps,collision_rate,behaviour_similarity,speed_ratio,speed_std,total_reward,"
+                         "timesteps,mean_predicted_q,mean_discounted_return,overestimation,collision_clear,"
+                         "collision_rain,collision_fog\n";
+  logs.validation_csv << std::setprecision(9);
+
+  const std::vector<sim::weather> skies{sim::weather::clear, sim::weather::rain, sim::weather::fog};
+  const rl::env_of_weather env_of = [&c](sim::weather sky) { return c.task.env_config(sky); };
   rl::trainer_hooks hooks;
   hooks.on_progress = [&](const rl::train_progress& p) {
-    last = p;
     for (const rl::platoon_episode_record& e : env.take_finished()) {
-      episodes_csv << ++episode << "," << p.env_steps << "," << e.seed << "," << e.total_reward << ","
-                   << e.steps << "," << e.collision << "," << e.off_road << "," << e.truncated << ","
-                   << e.mean_speed_mps << "\n";
+      logs.episodes_csv << ++logs.episode << "," << p.env_steps << "," << e.seed << "," << e.total_reward << ","
+                        << e.steps << "," << e.collision << "," << e.off_road << "," << e.truncated << ","
+                        << e.mean_speed_mps << "\n";
     }
-    progress_csv << p.env_steps << "," << p.gradient_steps << "," << p.episodes << "," << p.epsilon << ","
-                 << p.recent_mean_return << "," << p.steps_per_second << "," << p.td_loss << "," << p.q_mean
-                 << "\n";
+    logs.progress_csv << p.env_steps << "," << p.gradient_steps << "," << p.episodes << "," << p.epsilon << ","
+                      << p.recent_mean_return << "," << p.steps_per_second << "," << p.td_loss << ","
+                      << p.q_mean << "\n";
     if (!c.quiet) std::cerr << describe_progress(p, c.steps) << std::endl;
   };
+  hooks.on_eval = [&](const rl::train_progress& p) {
+    // The greedy network on validation seeds (neither the training's nor eval's): the best is kept.
+    const rl::weathers_evaluation v = rl::evaluate_weathers(env_of, skies, c.eval_episodes, c.eval_seed_base,
+                                                            rl::greedy_driving_policy(*backend));
+    const rl::q_accuracy q = rl::measure_q_accuracy(*backend, env_of, skies, c.eval_q_episodes, c.eval_seed_base,
+                                                    c.gamma, c.reward_scale);
+    const sim::aggregate_summary& a = v.all;
+    logs.validation_csv << p.env_steps << "," << a.collision_rate << "," << a.behaviour_similarity.mean << ","
+                        << a.speed_ratio.mean << "," << a.speed_std_mps.mean << "," << a.total_reward.mean << ","
+                        << a.timesteps.mean << "," << q.mean_predicted_q << "," << q.mean_discounted_return << ","
+                        << q.overestimation() << "," << v.per_weather[0].collision_rate << ","
+                        << v.per_weather[1].collision_rate << "," << v.per_weather[2].collision_rate << "\n";
+    const validation_score score{a.collision_rate, a.behaviour_similarity.mean};
+    const bool best = score.better_than(logs.best);
+    if (best) {
+      logs.best = score;
+      logs.best_env_steps = p.env_steps;
+      logs.best_image = rl::network_weight_image(*backend, net);
+      logs.best_metrics = nlohmann::json{{"env_steps", p.env_steps},
+                                         {"collision_rate", a.collision_rate},
+                                         {"behaviour_similarity", a.behaviour_similarity.mean},
+                                         {"speed_ratio", a.speed_ratio.mean},
+                                         {"total_reward", a.total_reward.mean},
+                                         {"overestimation", q.overestimation()}}
+                              .dump();
+    }
+    if (!c.quiet) {
+      std::cerr << "validate: " << p.env_steps << " steps: collision rate " << std::fixed << std::setprecision(3)
+                << a.collision_rate << ", behaviour similarity " << a.behaviour_similarity.mean << ", speed "
+                << a.speed_ratio.mean << " x the master's, overestimation " << std::setprecision(2)
+                << q.overestimation() << (best ? " (best so far)" : "") << std::endl;
+    }
+    return false;
+  };
+
+  rl::dqn_trainer trainer(*backend, env, tc_run, hooks);
+  if (!c.resume.empty()) {
+    logs.restore(trainer.restore_checkpoint(resume_bytes), c.resume);
+    if (!c.quiet) {
+      std::cerr << "train: resumed from " << c.resume << " at " << trainer.progress().env_steps << " steps"
+                << std::endl;
+    }
+  }
+  const auto write_checkpoint = [&] {
+    base::write_file_atomically(out / "checkpoint.bin", trainer.save_checkpoint(logs.save()), "train checkpoint");
+  };
+
+  // Ctrl-C (or a scheduler's SIGTERM) ends the run at the next step with a checkpoint to resume from.
+  interrupted.store(false);
+  const auto old_int = std::signal(SIGINT, on_interrupt);
+  const auto old_term = std::signal(SIGTERM, on_interrupt);
   const auto started = std::chrono::steady_clock::now();
-  last = rl::train_dqn(*backend, env, tc_run, hooks);
+  while (!trainer.finished() && !interrupted.load()) {
+    const std::uint64_t at = trainer.progress().env_steps;
+    const std::uint64_t until = c.checkpoint_every > 0 ? (at / c.checkpoint_every + 1) * c.checkpoint_every
+                                                       : std::numeric_limits<std::uint64_t>::max();
+    trainer.run(until, &interrupted);
+    if (c.checkpoint_every > 0 && !trainer.finished() && !interrupted.load()) write_checkpoint();
+  }
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  const rl::train_progress last = trainer.progress();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (interrupted.load()) {
+    write_checkpoint();
+    std::cerr << "train: interrupted at " << last.env_steps << " steps; resume with --resume "
+              << (out / "checkpoint.bin").string() << std::endl;
+    return 130;  // 128 + SIGINT, as a shell reports an interrupted command
+  }
 
   double conversion_error = 0;
-  const std::vector<std::int32_t> image = rl::network_weight_image(*backend, net, &conversion_error);
-  rl::write_weight_image_file(out / "weights.img", image);
+  const std::vector<std::int32_t> final_image = rl::network_weight_image(*backend, net, &conversion_error);
+  // The validated best when there was validation, else the last network.
+  const bool validated = !logs.best_image.empty();
+  rl::write_weight_image_file(out / "weights.img", validated ? logs.best_image : final_image);
+  rl::write_weight_image_file(out / "last.img", final_image);
   base::write_file_atomically(out / "backend.state", backend->serialize(), "train backend state");
-  base::write_file_atomically(out / "episodes.csv", episodes_csv.str(), "train episodes.csv");
-  base::write_file_atomically(out / "progress.csv", progress_csv.str(), "train progress.csv");
+  base::write_file_atomically(out / "episodes.csv", logs.episodes_csv.str(), "train episodes.csv");
+  base::write_file_atomically(out / "progress.csv", logs.progress_csv.str(), "train progress.csv");
+  base::write_file_atomically(out / "validation.csv", logs.validation_csv.str(), "train validation.csv");
+  base::write_file_atomically(out / "config.toml", effective_config(app, {"out", "resume", "quiet", "json"}),
+                              "train config.toml");
   const nlohmann::json summary{
       {"command", "train"},
       {"network", c.task.network},
@@ -204,6 +372,15 @@ int run_train(train_cli& c) {
       {"steps_per_second", wall_s > 0 ? static_cast<double>(last.env_steps) / wall_s : 0.0},
       {"weight_conversion_max_error", conversion_error},
       {"weights", (out / "weights.img").string()},
+      {"weights_are", validated ? "best validated" : "last"},
+      {"best_validation", validated ? nlohmann::json::parse(logs.best_metrics) : nlohmann::json()},
+      {"reward_scale", c.reward_scale},
+      {"gamma", c.gamma},
+      {"action_levels",
+       {{"steer", c.task.actions.steer},
+        {"brake", c.task.actions.brake},
+        {"hold_throttle", c.task.actions.hold_throttle},
+        {"accel_throttle", c.task.actions.accel_throttle}}},
       {"config", tc.describe()}};
   base::write_file_atomically(out / "train.json", summary.dump(2) + "\n", "train train.json");
   if (c.json) {
@@ -212,8 +389,11 @@ int run_train(train_cli& c) {
     std::cout << "train: " << last.env_steps << " steps in " << std::fixed << std::setprecision(1) << wall_s
               << " s (" << static_cast<long long>(summary["steps_per_second"].get<double>()) << " steps/s), "
               << last.episodes << " episodes, recent return " << last.recent_mean_return << "; weights "
-              << (out / "weights.img").string() << " (float to kernel conversion max error "
-              << std::setprecision(7) << conversion_error << ")" << std::endl;
+              << (out / "weights.img").string() << " ("
+              << (validated ? "the best validation, at " + std::to_string(logs.best_env_steps) + " steps"
+                            : std::string("the last network"))
+              << "; float to kernel conversion max error " << std::setprecision(7) << conversion_error << ")"
+              << std::endl;
   }
   return exit_ok;
 }
@@ -223,7 +403,9 @@ command_runner setup_train(CLI::App& app) {
   option_set opts(app);
   opts.footer(
       "Trains the driving controller (Double DQN by default) on the platoon task and writes into --out:\n"
-      "weights.img (the accelerator's weight image), backend.state, episodes.csv, progress.csv, train.json.\n"
+      "weights.img (the accelerator's weight image: the best validated network), last.img (the last one),\n"
+      "backend.state, episodes.csv, progress.csv, validation.csv, config.toml, train.json.\n"
+      "Ctrl-C stops at the next step and writes DIR/checkpoint.bin; --resume continues bit-identically.\n"
       "See docs/training.md.");
   network_option(opts, c->task.network);
   backend_option(opts, c->backend);
@@ -271,10 +453,20 @@ command_runner setup_train(CLI::App& app) {
   opts.real("--margin", c->margin, 0.0, 1.99, "M", "DQfD's margin l(a_E, a) for a != a_E");
   opts.real("--margin-weight", c->margin_weight, 0.0, 1.99, "L",
             "weight of the large-margin loss (0 = TD only)");
+  opts.whole_number("--eval-every", c->eval_every, "N",
+                    "validate the greedy network every N env steps and keep the best as weights.img (0 = off)");
+  opts.integer("--eval-episodes", c->eval_episodes, 1, 100000, "N", "validation episodes per weather");
+  opts.integer("--eval-q-episodes", c->eval_q_episodes, 0, 100000, "N",
+               "validation episodes per weather for the overestimation measure");
+  opts.whole_number("--eval-seed-base", c->eval_seed_base, "N", "first validation seed");
+  opts.whole_number("--checkpoint-every", c->checkpoint_every, "N",
+                    "write DIR/checkpoint.bin every N env steps (0 = only when interrupted)");
+  opts.text("--resume", c->resume, "FILE", "continue the run of this checkpoint (the same settings)");
+  opts.config_file(c->config);
   opts.text("--out", c->out, "DIR", "output folder, created if missing");
   opts.flag("--quiet", c->quiet, "no progress lines (on stderr)");
   opts.flag("--json", c->json, "print the summary as one JSON document on stdout");
-  return [c] { return run_train(*c); };
+  return [c, &app] { return run_train(*c, app); };
 }
 
 const command_registration registration{

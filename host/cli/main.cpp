@@ -108,7 +108,15 @@ int run_cli(int argc, char** argv) {
 
   const std::string program = args[0][0] == '-' ? "cpsdrive" : "cpsdrive " + args[0];
   try {
-    app.parse(argc, argv);
+    // A command's --config file becomes options on its command line (args.hpp); CLI11 parses a vector
+    // given in reverse order.
+    std::vector<std::string> line = args;
+    if (args[0][0] != '-') line = with_config_settings(*app.get_subcommand(args[0]), args);
+    std::reverse(line.begin(), line.end());
+    app.parse(line);
+  } catch (const usage_error& e) {
+    std::cerr << program << ": " << e.what() << "\n";
+    return exit_usage;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);  // prints the help of the subcommand that asked for it, on stdout, exit 0
   } catch (const CLI::CallForAllHelp& e) {

@@ -23,3 +23,7 @@ cpsdrive_add_program_test(outputs_are_safe LABEL cli
 cpsdrive_add_program_test(stdout_errors_fail LABEL cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stdout_errors_fail.sh $<TARGET_FILE:cpsdrive> $<TARGET_FILE:cpsdrive-hls-csim>
           $<TARGET_FILE:cpsdrive-hls-estimate>)
+
+# train's configuration files, validation, checkpoints, resume and SIGINT (docs/training.md).
+cpsdrive_add_program_test(train_resume LABEL cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_resume.sh $<TARGET_FILE:cpsdrive>)
