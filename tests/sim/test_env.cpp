@@ -101,19 +101,19 @@ vehicle_controls idm_follower(const platoon_env& env, std::size_t& hint) {
 }  // namespace
 
 TEST_CASE("action table maps the nine DDQN actions and rejects others", "[sim][env]") {
-  // The default levels: steer +-0.12, brake 0.5, hold throttle 0.35, accelerate 0.8.
+  // The default levels: steer +-0.12, brake 0.2, hold throttle 0.15, accelerate 0.5.
   const vehicle_controls a0 = action_to_controls(0);
   CHECK(a0.steer == 0.12);
-  CHECK(a0.brake == 0.5);
+  CHECK(a0.brake == 0.2);
   CHECK(a0.throttle == 0.0);
   const vehicle_controls a4 = action_to_controls(4);
   CHECK(a4.steer == 0.0);
-  CHECK(a4.throttle == 0.35);
+  CHECK(a4.throttle == 0.15);
   CHECK(a4.brake == 0.0);
   const vehicle_controls a8 = action_to_controls(8);
   CHECK(a8.steer == -0.12);
-  CHECK(a8.throttle == 0.8);
-  CHECK(action_to_controls(5).throttle == 0.8);
+  CHECK(a8.throttle == 0.5);
+  CHECK(action_to_controls(5).throttle == 0.5);
   CHECK(action_to_controls(6).steer == -0.12);
   CHECK_THROWS_AS(action_to_controls(-1), std::invalid_argument);
   CHECK_THROWS_AS(action_to_controls(9), std::invalid_argument);
@@ -224,12 +224,14 @@ TEST_CASE("different seeds give different episodes", "[sim][env]") {
 }
 
 TEST_CASE("full throttle straight into the leader ends in a collision", "[sim][env]") {
-  platoon_env env{};
+  env_config cfg{};
+  cfg.actions.accel_throttle = 1.0;  // full throttle reaches the leader before the first curve
+  platoon_env env{cfg};
   env.reset(3);
   step_result r{};
   int k = 0;
   for (; k < 3000; ++k) {
-    r = env.step(5);  // straight, throttle 0.8
+    r = env.step(5);  // straight, throttle 1
     if (r.terminated || r.truncated) break;
   }
   CHECK(r.terminated);
@@ -251,7 +253,7 @@ TEST_CASE("steering hard off the road ends off road", "[sim][env]") {
   env.reset(5);
   step_result r{};
   for (int k = 0; k < 1000; ++k) {
-    r = env.step(6);  // right, brake 0.5: lane 0 is the rightmost, the edge is 1.85 m away
+    r = env.step(6);  // right, brake 0.2: lane 0 is the rightmost, the edge is 1.85 m away
     if (r.terminated || r.truncated) break;
   }
   CHECK(r.terminated);

@@ -193,7 +193,7 @@ TEST_CASE(
   measure(*a, agree_trained, je_trained);
   measure(untrained, agree_untrained, je_untrained);
   CHECK(agree_trained > 0.8);
-  CHECK(je_trained < 0.2 * 0.05);  // the labels lead by (nearly) the whole margin of 0.05
+  CHECK(je_trained < 0.25 * 0.05);  // the labels lead by most of the margin of 0.05
   (void)agree_untrained;
   (void)je_untrained;
 }

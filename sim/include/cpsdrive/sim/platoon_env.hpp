@@ -55,9 +55,9 @@ inline constexpr double obs_rel_speed_scale_mps = 20.0;
 // The discrete actions: action = 3 * steer_index + longitudinal_index, with the levels of
 // action_levels (defaults in brackets):
 //   steer_index        0: steer +steer (left) [+0.12]   1: 0 (straight)   2: -steer (right) [-0.12]
-//   longitudinal_index 0: brake [0.5], throttle 0
-//                      1: hold, throttle hold_throttle [0.35]
-//                      2: accelerate, throttle accel_throttle [0.8]
+//   longitudinal_index 0: brake [0.2], throttle 0
+//                      1: hold, throttle hold_throttle [0.15]
+//                      2: accelerate, throttle accel_throttle [0.5]
 //   action | steer  | throttle | brake        action | steer  | throttle | brake
 //     0    | +steer |   0      | brake          5    |  0     | accel    |  0
 //     1    | +steer |   hold   |  0             6    | -steer |   0      | brake
@@ -65,14 +65,17 @@ inline constexpr double obs_rel_speed_scale_mps = 20.0;
 //     3    |  0     |   0      | brake          8    | -steer |   accel  |  0
 //     4    |  0     |   hold   |  0
 // Why these levels (docs/sim-env.md, "Actions"): the reference driver's |steer| stays below 0.1 at
-// 80 mph (p99 0.073) and its cruise throttle is about 0.35, so +-0.12 covers every curve it drives
-// with room to correct, and "hold" is what it does most of the time (the behaviour similarity of
-// Eq. 16 compares the applied controls with its). Automatic gearbox.
+// 80 mph, so +-0.12 covers every curve it drives with room to correct; it never brakes harder than
+// 0.1 and its throttle lies between 0 and 0.6 (a quarter of the time below 0.1 in rain), so a gentle
+// hold and a moderate accelerate let a nine-action driver slow down as it does. The reference driver
+// rounded to these nine actions (nearest_action) drives 300 episodes without a collision, at a
+// behaviour similarity of 0.948; the first levels (brake 0.5, hold 0.35, accelerate 0.8) turned its
+// coasting into holding 0.35 and left the road in half the episodes. Automatic gearbox.
 struct action_levels {
   double steer = 0.12;          // (0, 1]
-  double brake = 0.5;           // (0, 1]
-  double hold_throttle = 0.35;  // [0, 1)
-  double accel_throttle = 0.8;  // (hold_throttle, 1]
+  double brake = 0.2;           // (0, 1]
+  double hold_throttle = 0.15;  // [0, 1)
+  double accel_throttle = 0.5;  // (hold_throttle, 1]
 };
 // Throws std::invalid_argument naming the level out of range.
 void validate(const action_levels& levels);
