@@ -1,7 +1,9 @@
 # CPSDRIVE_SANITIZE=ON builds every target with AddressSanitizer and UndefinedBehaviorSanitizer.
 # UBSan is made fatal so that a test that triggers undefined behaviour fails instead of printing.
 if(CPSDRIVE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # -g1 (line tables): what ASan's and UBSan's reports need, and a quarter of the compile time of -g
+  # less; the asan preset compiles at -O1 (ASan's own advice) for the same reason.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

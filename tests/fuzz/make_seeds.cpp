@@ -13,11 +13,15 @@
 #include "cpsdrive/fw/can_messages.h"
 #include "cpsdrive/hls/ddqn_top.hpp"
 #include "cpsdrive/hls/weight_image.hpp"
+#include "cpsdrive/host/rl/cartpole.hpp"
 #include "cpsdrive/host/rl/demonstrations.hpp"
 #include "cpsdrive/host/rl/fixed_backend.hpp"
 #include "cpsdrive/host/rl/float_backend.hpp"
+#include "cpsdrive/host/rl/n_step.hpp"
 #include "cpsdrive/host/rl/platoon_vector_env.hpp"
+#include "cpsdrive/host/rl/trainer.hpp"
 #include "cpsdrive/sim/track.hpp"
+#include "fuzz_rl_trainer.hpp"
 
 namespace fs = std::filesystem;
 namespace fw = cpsdrive::fw;
@@ -112,6 +116,23 @@ int main(int argc, char** argv) {
   rl::vector_step step;
   for (int k = 0; k < 10; ++k) env.step({4}, step);
   state_seed(3, env.save_state(), "env_state");
+  rl::replay_buffer replay(rl::replay_config{8, 4, true, 0.6, 1e-6, 1});
+  const float s4[4] = {0.1f, 0.2f, 0.3f, 0.4f};
+  for (int k = 0; k < 11; ++k) replay.add(s4, static_cast<std::uint32_t>(k % 2), 0.5f, s4, k == 10, 0.9f);
+  state_seed(4, replay.save_state(), "replay_state");
+  rl::n_step_assembler queues(2, 4, 3, 0.9);
+  queues.push(0, s4, 1, 1.0f, s4, false, false, replay);
+  state_seed(5, queues.save_state(), "nstep_state");
+  rl::cartpole_vector_env cartpole(2);
+  cartpole.reset({1, 2}, obs);
+  state_seed(6, cartpole.save_state(), "cartpole_state");
+  rl::float_backend_config tc;
+  tc.hidden = {8};
+  rl::float_backend trainer_net(tc);
+  rl::cartpole_vector_env trainer_env(2);
+  rl::dqn_trainer trainer(trainer_net, trainer_env, fuzz_trainer_config());
+  trainer.run(300);
+  state_seed(7, trainer.save_checkpoint("user"), "trainer_checkpoint");
   std::printf("fuzz_make_seeds: wrote seeds under %s\n", root.string().c_str());
   return 0;
 }

@@ -383,12 +383,22 @@ std::string dqn_trainer::restore_checkpoint(std::string_view bytes) {
   const std::string env_state = get_text(r, "envs");
   std::string user = get_text(r, "user data");
   r.finish();
-  // The parts check themselves; each leaves itself unchanged when it refuses. The back end and the
-  // env go first: they are the likeliest to be of another shape.
+  // All or nothing: the buffer and the queues are restored into copies; the back end and the env
+  // (each unchanged when it refuses) are rolled back if a later part is refused.
+  replay_buffer buffer = l.buffer;
+  buffer.restore_state(buffer_state);
+  n_step_assembler assembler = l.assembler;
+  assembler.restore_state(assembler_state);
+  const std::string backend_before = l.backend.serialize();
   l.backend.deserialize(backend_state);
-  l.env.restore_state(env_state);
-  l.buffer.restore_state(buffer_state);
-  l.assembler.restore_state(assembler_state);
+  try {
+    l.env.restore_state(env_state);
+  } catch (...) {
+    l.backend.deserialize(backend_before);
+    throw;
+  }
+  l.buffer = std::move(buffer);
+  l.assembler = std::move(assembler);
   if (l.c.demonstrations) l.c.demonstrations->set_sampling_state(demo_stream);
   l.explore = base::splitmix64(explore);
   l.obs = std::move(obs);

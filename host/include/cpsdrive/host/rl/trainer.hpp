@@ -106,8 +106,8 @@ class dqn_trainer {
   // The whole run's state, with `user_data` (the caller's own, e.g. its logs) carried along; and back:
   // restore_checkpoint() returns that user data. It throws std::runtime_error naming the problem for a
   // corrupt or truncated checkpoint, one of another configuration (naming the first setting that
-  // differs), other demonstrations, or another back end / env shape, and then leaves the run as it was
-  // as far as the trainer's own state goes (the back end and the env check their parts first).
+  // differs), other demonstrations, or another back end / env shape, and then leaves the run, back end
+  // and envs included, as it was.
   std::string save_checkpoint(std::string_view user_data = {}) const;
   std::string restore_checkpoint(std::string_view bytes);
 
