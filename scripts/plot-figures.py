@@ -6,10 +6,13 @@ Input (what scripts/paper-experiment.sh writes, or any folder of the same shape)
                                and per weather) and, where evaluated, the reference driver's under
                                "reference". Policy names are the file names (ddqn, dqn, ...).
   RESULTS/runs/<run>/progress.csv  `cpsdrive train`'s progress samples (learning curves), optional.
+  RESULTS/runs/<run>/validation.csv  its validations (collision rate, overestimation, ...), optional.
 Output (RESULTS/figures/, each PNG written to a temporary name and renamed, so a reader never sees
 half a file): fig5_collision_rate.png, fig6_behaviour_similarity.png, fig7_distance.png,
 fig8_speed_regulation.png, fig9_total_reward.png, fig10_timesteps.png, learning_curves.png,
-overestimation.png, and metrics.csv / metrics.md with every number plotted.
+overestimation.png, validation_curves.png (from RESULTS/runs/<run>/validation.csv: collision rate,
+behaviour similarity and overestimation over the course of training), and metrics.csv / metrics.md
+with every number plotted.
 
 Usage: /usr/bin/python3 scripts/plot-figures.py RESULTS [--policies ddqn,dqn,...]
 Exit 2 on a bad command line or unreadable input, naming the file.
@@ -30,8 +33,9 @@ FIGURES = [
     ("timesteps", "timesteps per episode (20 ms steps)", "fig10_timesteps.png"),
 ]
 LABELS = {"ddqn": "DDQN", "dqn": "DQN", "ddqn_paper12": "DDQN, paper's 12 inputs",
-          "ddqn_nodemo": "DDQN without demonstrations", "untrained": "untrained network",
-          "reference": "reference driver", "ddqn_fixed": "DDQN, fixed-point kernel"}
+          "ddqn_demos": "DDQN with demonstrations (DQfD)", "untrained": "untrained network",
+          "reference": "reference driver", "ddqn_fixed": "DDQN, fixed-point kernel",
+          "reference_discrete": "reference driver rounded to the nine actions"}
 
 
 def fail(msg):
@@ -140,6 +144,54 @@ def learning_curves(plt, folder, path):
     return True
 
 
+def read_validation(path):
+    rows = []
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            try:
+                rows.append({k: float(row[k]) for k in ("env_steps", "collision_rate", "behaviour_similarity",
+                                                         "overestimation", "mean_predicted_q")})
+            except (KeyError, ValueError):
+                fail(f"'{path}' is not a `cpsdrive train` validation.csv")
+    return rows
+
+
+def validation_curves(plt, folder, path):
+    """Per run, from runs/*/validation.csv: the greedy network's collision rate, behaviour similarity
+    and overestimation (predicted Q minus the realized discounted return) over the course of training."""
+    runs_dir = os.path.join(folder, "runs")
+    if not os.path.isdir(runs_dir):
+        return False
+    curves = {}
+    for run in sorted(os.listdir(runs_dir)):
+        p = os.path.join(runs_dir, run, "validation.csv")
+        if os.path.isfile(p):
+            rows = read_validation(p)
+            if rows:
+                curves[run] = rows
+    if not curves:
+        return False
+    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    for run, rows in curves.items():
+        xs = [r["env_steps"] / 1e6 for r in rows]
+        label = LABELS.get(run, run)
+        axes[0].plot(xs, [r["collision_rate"] for r in rows], label=label)
+        axes[1].plot(xs, [r["behaviour_similarity"] for r in rows], label=label)
+        axes[2].plot(xs, [r["overestimation"] for r in rows], label=label)
+    axes[0].set_ylabel("collision rate")
+    axes[1].set_ylabel("behaviour similarity")
+    axes[2].set_ylabel("overestimation\n(predicted Q - realized return)")
+    axes[2].axhline(0.0, color="black", linewidth=0.8)
+    axes[2].set_xlabel("environment steps (millions)")
+    axes[0].set_title("validation of the greedy network during training (held-out seeds)")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    save(fig, path)
+    plt.close(fig)
+    return True
+
+
 def overestimation(plt, evals, path, order):
     have = [p for p in order if "mean_predicted_q" in evals[p] and evals[p].get("q_samples", 0) > 0]
     if not have:
@@ -161,7 +213,7 @@ def overestimation(plt, evals, path, order):
 
 
 def write_tables(evals, order, folder):
-    keys = [k for k, _, _ in FIGURES] + ["mean_speed_mps"]
+    keys = [k for k, _, _ in FIGURES] + ["mean_speed_mps", "speed_ratio", "overestimation"]
     rows = []
     for policy in order:
         for w in WEATHERS + ("all",):
@@ -218,6 +270,8 @@ def main(argv):
         made.append("learning_curves.png")
     if overestimation(plt, evals, os.path.join(out, "overestimation.png"), [p for p in order if p != "reference"]):
         made.append("overestimation.png")
+    if validation_curves(plt, folder, os.path.join(out, "validation_curves.png")):
+        made.append("validation_curves.png")
     write_tables(evals, order, out)
     print(f"plot-figures: {len(made)} figures and metrics.csv/.md in {out}: {', '.join(made)}")
     return 0

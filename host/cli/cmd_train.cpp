@@ -37,12 +37,12 @@ struct train_cli {
   std::string algo = "ddqn";
   std::string weather = "random";
   driving_task_options task;
-  std::uint64_t steps = 2'000'000;
+  std::uint64_t steps = 10'000'000;
   std::size_t envs = 8;
   std::size_t threads = 1;
   std::uint64_t seed = 0;
-  double lr = 5e-4;
-  double lr_end_fraction = 1.0;
+  double lr = 1e-4;
+  double lr_end_fraction = 0.1;
   std::size_t batch = 64;
   std::size_t buffer = 200'000;
   std::uint64_t learning_starts = 20'000;
@@ -55,7 +55,7 @@ struct train_cli {
   std::string target_clock = "gradient";
   double eps_start = 1.0;
   double eps_end = 0.02;
-  double eps_fraction = 0.2;
+  double eps_fraction = 0.05;
   bool per = false;
   std::string loss = "huber";
   double clip = 10.0;
@@ -65,8 +65,8 @@ struct train_cli {
   double reward_scale = 0.01;
   double margin = 0.8;
   double margin_weight = 1.0;
-  std::uint64_t eval_every = 200'000;  // validation every N env steps (0 = none: the last network is kept)
-  int eval_episodes = 10;             // per weather
+  std::uint64_t eval_every = 250'000;  // validation every N env steps (0 = none: the last network is kept)
+  int eval_episodes = 20;             // per weather
   int eval_q_episodes = 2;            // per weather, for the overestimation measure
   std::uint64_t eval_seed_base = 2'000'000;
   std::uint64_t checkpoint_every = 0;  // env steps (0 = only when interrupted)

@@ -27,3 +27,7 @@ cpsdrive_add_program_test(stdout_errors_fail LABEL cli
 # train's configuration files, validation, checkpoints, resume and SIGINT (docs/training.md).
 cpsdrive_add_program_test(train_resume LABEL cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_resume.sh $<TARGET_FILE:cpsdrive>)
+
+# scripts/plot-figures.py (matplotlib, Debian python3-matplotlib) on a small real experiment folder.
+cpsdrive_add_program_test(plot_figures LABEL cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_figures.sh $<TARGET_FILE:cpsdrive> ${PROJECT_SOURCE_DIR}/scripts/plot-figures.py)

@@ -30,7 +30,7 @@ for f in weights.img last.img backend.state episodes.csv progress.csv validation
   [ -s "$work/a/$f" ] || fail "train did not write $f"
 done
 [ "$(wc -l < "$work/a/validation.csv")" -eq 3 ] || fail "expected a header and 2 validation rows"
-grep -q '^lr = 0.0005$' "$work/a/config.toml" || fail "config.toml lacks the default lr"
+grep -q '^lr = 0.0001$' "$work/a/config.toml" || fail "config.toml lacks the default lr"
 grep -q '^steps = 40000$' "$work/a/config.toml" || fail "config.toml lacks the file's steps"
 
 # 1. The written config trains the same network.
