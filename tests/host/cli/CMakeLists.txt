@@ -31,3 +31,12 @@ cpsdrive_add_program_test(train_resume LABEL cli
 # scripts/plot-figures.py (matplotlib, Debian python3-matplotlib) on a small real experiment folder.
 cpsdrive_add_program_test(plot_figures LABEL cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_figures.sh $<TARGET_FILE:cpsdrive> ${PROJECT_SOURCE_DIR}/scripts/plot-figures.py)
+
+# The committed default weights (host/weights/) reproduce their recorded metrics bit for bit
+# (scripts/record-default-weights.sh wrote them; docs/training.md).
+foreach(network default16 paper12)
+  cpsdrive_add_program_test(default_weights_${network} LABEL cli
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/default_weights.sh $<TARGET_FILE:cpsdrive>
+            ${PROJECT_SOURCE_DIR}/host/weights/${network}.img ${PROJECT_SOURCE_DIR}/host/weights/${network}.eval.json
+            ${network})
+endforeach()
