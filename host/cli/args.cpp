@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <map>
 #include <charconv>
 #include <cmath>
 #include <iomanip>
@@ -152,11 +153,27 @@ void option_set::positionals(const std::string& name, std::vector<std::string>& 
   app_.add_option(name, values, help)->type_name(type);
 }
 
-void option_set::config_file(std::string& path) {
-  app_.add_option("--config", path,
-                  "read options from FILE (\"name = value\" lines; options given here win; see docs/cli.md)")
-      ->type_name("FILE")
-      ->check(not_empty());
+namespace {
+
+// The foreign section each command's --config accepts and the settings it takes from it (set up
+// before parsing, read by main()).
+struct foreign_config {
+  std::string section;
+  std::vector<std::string> shared;
+};
+std::map<const CLI::App*, foreign_config>& foreign_configs() {
+  static std::map<const CLI::App*, foreign_config> configs;
+  return configs;
+}
+
+}  // namespace
+
+void option_set::config_file(std::string& path, const std::string& foreign_section,
+                             const std::vector<std::string>& shared) {
+  std::string help = "read options from FILE (\"name = value\" lines; options given here win; see docs/cli.md)";
+  if (!foreign_section.empty()) help += "; also a `" + foreign_section + "` config.toml (the settings they share)";
+  app_.add_option("--config", path, help)->type_name("FILE")->check(not_empty());
+  foreign_configs()[&app_] = {foreign_section, shared};
 }
 
 namespace {
@@ -186,11 +203,17 @@ std::vector<std::string> with_config_settings(const CLI::App& command, const std
   } catch (const std::runtime_error& e) {
     throw usage_error(e.what());
   }
-  const std::vector<config_setting> settings = parse_config_text(text, command.get_name(), path);
+  const auto found = foreign_configs().find(&command);
+  const foreign_config foreign = found == foreign_configs().end() ? foreign_config{} : found->second;
+  const std::vector<config_setting> settings = parse_config_text(
+      text, command.get_name(), path,
+      foreign.section.empty() ? std::vector<std::string>{} : std::vector<std::string>{foreign.section});
   std::vector<std::string> out{args.front()};
   for (const config_setting& s : settings) {
     const std::string option = "--" + s.name;
     const CLI::Option* o = command.get_option_no_throw(option);
+    if (s.foreign && std::find(foreign.shared.begin(), foreign.shared.end(), s.name) == foreign.shared.end())
+      continue;  // a setting of the other command only
     if (o == nullptr || s.name == "config" || s.name == "help") {
       throw usage_error(path + ":" + std::to_string(s.line) + ": unknown setting '" + s.name + "' (cpsdrive " +
                         command.get_name() + " has no " + option + ")");

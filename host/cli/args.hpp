@@ -70,7 +70,10 @@ class option_set {
   void flag(const std::string& name, bool& value, const std::string& help);
   // --config FILE: the command also reads its options from a file (config_file.hpp); main() splices the
   // file's settings into the command line before parsing (with_config_settings below).
-  void config_file(std::string& path);
+  // `foreign_section`: another command whose files it reads too, taking from them only the settings
+  // named in `shared` (eval reads train's config.toml: the task, network, gamma and reward scale).
+  void config_file(std::string& path, const std::string& foreign_section = {},
+                   const std::vector<std::string>& shared = {});
   // Positional arguments (e.g. can-encode's "signal=value" pairs), any number of them.
   void positionals(const std::string& name, std::vector<std::string>& values, const std::string& type,
                    const std::string& help);

@@ -43,6 +43,7 @@ struct eval_options {
   double gamma = 0.99;         // its discount (the training's)
   double reward_scale = 0.01;  // the training's: Q-values are in its scaled units
   std::string csv;
+  std::string config;  // a [train] config.toml: the run's task, network, gamma and reward scale
   bool quiet = false;
   bool json = false;
 };
@@ -290,6 +291,9 @@ command_runner setup_eval(CLI::App& app) {
   opts.real("--reward-scale", o->reward_scale, 1e-6, 1e3, "S",
             "the training's reward scale (Q is divided by it)");
   opts.text("--csv", o->csv, "FILE", "also write one row per episode (atomically)");
+  opts.config_file(o->config, "train",
+                   {"network", "backend", "track", "traffic", "cut-ins", "delay", "max-steps", "steer-level",
+                    "hold-throttle", "accel-throttle", "brake-level", "gamma", "reward-scale"});
   opts.flag("--quiet", o->quiet, "no progress lines (on stderr)");
   opts.flag("--json", o->json, "print the metrics as one JSON document on stdout");
   return [o] { return run_eval(*o); };

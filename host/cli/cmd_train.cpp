@@ -3,6 +3,7 @@
 // weight image (weights.img), the back end's whole state (backend.state), one row per finished
 // episode (episodes.csv), the progress samples (progress.csv) and a summary (train.json). See
 // docs/training.md.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -69,6 +70,8 @@ struct train_cli {
   int eval_episodes = 20;             // per weather
   int eval_q_episodes = 2;            // per weather, for the overestimation measure
   std::uint64_t eval_seed_base = 2'000'000;
+  int final_candidates = 5;  // the best periodic validations kept for the final selection
+  int final_episodes = 100;  // per weather, in the final selection
   std::uint64_t checkpoint_every = 0;  // env steps (0 = only when interrupted)
   std::string resume;
   std::string config;
@@ -81,6 +84,9 @@ struct train_cli {
 // left out of the resume check, so a run may be resumed into another folder or with more threads.
 const std::vector<std::string> presentation_settings{"out", "quiet", "json", "threads", "checkpoint-every",
                                                      "resume"};
+
+// The final selection's seeds: eval_seed_base + this onwards, apart from the periodic validation's.
+constexpr std::uint64_t final_seed_offset = 500'000;
 
 // Set by SIGINT / SIGTERM; the trainer reads it once per step.
 std::atomic<bool> interrupted{false};
@@ -156,33 +162,52 @@ struct validation_score {
   }
 };
 
-// What the command itself accumulates (logs, the best network so far): carried in the checkpoint.
+// A network kept for the final selection: its periodic validation, its weights.
+struct candidate {
+  validation_score score;
+  std::uint64_t env_steps = 0;
+  std::string metrics;  // JSON of its periodic validation
+  std::vector<std::int32_t> image;
+};
+
+// What the command itself accumulates (logs, the best networks so far): carried in the checkpoint.
 struct run_logs {
   std::string settings;  // effective_config without presentation_settings: a resume must match it
   std::ostringstream episodes_csv, progress_csv, validation_csv;
   std::uint64_t episode = 0;
-  validation_score best;
-  std::uint64_t best_env_steps = 0;
-  std::string best_metrics;  // JSON of the best validation
-  std::vector<std::int32_t> best_image;
+  std::vector<candidate> candidates;  // the best few periodic validations, best first
+
+  // Keeps `c` if it is among the `keep` best (an equal score keeps the earlier network).
+  bool offer(candidate c, std::size_t keep) {
+    auto at = std::find_if(candidates.begin(), candidates.end(),
+                           [&](const candidate& k) { return c.score.better_than(k.score); });
+    if (static_cast<std::size_t>(at - candidates.begin()) >= keep) return false;
+    const bool first = at == candidates.begin();
+    candidates.insert(at, std::move(c));
+    if (candidates.size() > keep) candidates.pop_back();
+    return first;
+  }
 
   std::string save() const {
-    rl::byte_writer w("trainlog", 1);
+    rl::byte_writer w("trainlog", 2);
     const auto text = [&w](const std::string& t) { w.put_array(t.data(), t.size()); };
     text(settings);
     text(episodes_csv.str());
     text(progress_csv.str());
     text(validation_csv.str());
     w.put(episode);
-    w.put(best.collision_rate);
-    w.put(best.behaviour_similarity);
-    w.put(best_env_steps);
-    text(best_metrics);
-    w.put_array(best_image.data(), best_image.size());
+    w.put(static_cast<std::uint64_t>(candidates.size()));
+    for (const candidate& k : candidates) {
+      w.put(k.score.collision_rate);
+      w.put(k.score.behaviour_similarity);
+      w.put(k.env_steps);
+      text(k.metrics);
+      w.put_array(k.image.data(), k.image.size());
+    }
     return w.finish();
   }
   void restore(const std::string& bytes, const std::string& checkpoint) {
-    rl::byte_reader r(bytes, "trainlog", 1, "checkpoint '" + checkpoint + "' (the command's logs)");
+    rl::byte_reader r(bytes, "trainlog", 2, "checkpoint '" + checkpoint + "' (the command's logs)");
     const auto text = [&r](std::string_view field) {
       const std::vector<char> v = r.get_vector<char>(std::size_t{1} << 36, field);
       return std::string(v.begin(), v.end());
@@ -203,11 +228,18 @@ struct run_logs {
     validation_csv.str(text("validation.csv"));
     validation_csv.seekp(0, std::ios::end);
     episode = r.get<std::uint64_t>("episode count");
-    best.collision_rate = r.get<double>("best collision rate");
-    best.behaviour_similarity = r.get<double>("best behaviour similarity");
-    best_env_steps = r.get<std::uint64_t>("best step");
-    best_metrics = text("best metrics");
-    best_image = r.get_vector<std::int32_t>(std::size_t{1} << 24, "best weights");
+    const auto n = r.get<std::uint64_t>("candidate count");
+    r.expect(n <= 1000, "an impossible candidate count");
+    candidates.clear();
+    for (std::uint64_t i = 0; i < n; ++i) {
+      candidate k;
+      k.score.collision_rate = r.get<double>("candidate collision rate");
+      k.score.behaviour_similarity = r.get<double>("candidate behaviour similarity");
+      k.env_steps = r.get<std::uint64_t>("candidate step");
+      k.metrics = text("candidate metrics");
+      k.image = r.get_vector<std::int32_t>(std::size_t{1} << 24, "candidate weights");
+      candidates.push_back(std::move(k));
+    }
     r.finish();
   }
 };
@@ -289,19 +321,16 @@ int run_train(train_cli& c, const CLI::App& app) {
                         << q.overestimation() << "," << v.per_weather[0].collision_rate << ","
                         << v.per_weather[1].collision_rate << "," << v.per_weather[2].collision_rate << "\n";
     const validation_score score{a.collision_rate, a.behaviour_similarity.mean};
-    const bool best = score.better_than(logs.best);
-    if (best) {
-      logs.best = score;
-      logs.best_env_steps = p.env_steps;
-      logs.best_image = rl::network_weight_image(*backend, net);
-      logs.best_metrics = nlohmann::json{{"env_steps", p.env_steps},
-                                         {"collision_rate", a.collision_rate},
-                                         {"behaviour_similarity", a.behaviour_similarity.mean},
-                                         {"speed_ratio", a.speed_ratio.mean},
-                                         {"total_reward", a.total_reward.mean},
-                                         {"overestimation", q.overestimation()}}
-                              .dump();
-    }
+    const bool best = logs.offer({score, p.env_steps,
+                                  nlohmann::json{{"env_steps", p.env_steps},
+                                                 {"collision_rate", a.collision_rate},
+                                                 {"behaviour_similarity", a.behaviour_similarity.mean},
+                                                 {"speed_ratio", a.speed_ratio.mean},
+                                                 {"total_reward", a.total_reward.mean},
+                                                 {"overestimation", q.overestimation()}}
+                                      .dump(),
+                                  rl::network_weight_image(*backend, net)},
+                                 static_cast<std::size_t>(c.final_candidates));
     if (!c.quiet) {
       std::cerr << "validate: " << p.env_steps << " steps: collision rate " << std::fixed << std::setprecision(3)
                 << a.collision_rate << ", behaviour similarity " << a.behaviour_similarity.mean << ", speed "
@@ -348,9 +377,41 @@ int run_train(train_cli& c, const CLI::App& app) {
 
   double conversion_error = 0;
   const std::vector<std::int32_t> final_image = rl::network_weight_image(*backend, net, &conversion_error);
-  // The validated best when there was validation, else the last network.
-  const bool validated = !logs.best_image.empty();
-  rl::write_weight_image_file(out / "weights.img", validated ? logs.best_image : final_image);
+  // The final selection: the best few periodic validations again, on more (and other) seeds; the best
+  // of them is weights.img. Without validation, the last network.
+  const bool validated = !logs.candidates.empty();
+  nlohmann::json selection = nlohmann::json::array();
+  std::size_t chosen = 0;
+  if (validated) {
+    validation_score best_final;
+    for (std::size_t k = 0; k < logs.candidates.size(); ++k) {
+      const candidate& cand = logs.candidates[k];
+      const std::unique_ptr<rl::q_backend> network =
+          rl::network_from_image(net, cand.image, "candidate at " + std::to_string(cand.env_steps) + " steps");
+      const rl::weathers_evaluation v =
+          rl::evaluate_weathers(env_of, skies, c.final_episodes, c.eval_seed_base + final_seed_offset,
+                                rl::greedy_driving_policy(*network));
+      const validation_score score{v.all.collision_rate, v.all.behaviour_similarity.mean};
+      if (score.better_than(best_final)) {
+        best_final = score;
+        chosen = k;
+      }
+      selection.push_back({{"env_steps", cand.env_steps},
+                           {"validation", nlohmann::json::parse(cand.metrics)},
+                           {"final_collision_rate", v.all.collision_rate},
+                           {"final_behaviour_similarity", v.all.behaviour_similarity.mean},
+                           {"final_speed_ratio", v.all.speed_ratio.mean},
+                           {"final_total_reward", v.all.total_reward.mean}});
+      if (!c.quiet) {
+        std::cerr << "select: the network of " << cand.env_steps << " steps on " << c.final_episodes
+                  << " episodes per weather: collision rate " << std::fixed << std::setprecision(3)
+                  << v.all.collision_rate << ", behaviour similarity " << v.all.behaviour_similarity.mean
+                  << std::endl;
+      }
+    }
+    selection[chosen]["chosen"] = true;
+  }
+  rl::write_weight_image_file(out / "weights.img", validated ? logs.candidates[chosen].image : final_image);
   rl::write_weight_image_file(out / "last.img", final_image);
   base::write_file_atomically(out / "backend.state", backend->serialize(), "train backend state");
   base::write_file_atomically(out / "episodes.csv", logs.episodes_csv.str(), "train episodes.csv");
@@ -373,7 +434,8 @@ int run_train(train_cli& c, const CLI::App& app) {
       {"weight_conversion_max_error", conversion_error},
       {"weights", (out / "weights.img").string()},
       {"weights_are", validated ? "best validated" : "last"},
-      {"best_validation", validated ? nlohmann::json::parse(logs.best_metrics) : nlohmann::json()},
+      {"best_validation", validated ? selection[chosen] : nlohmann::json()},
+      {"selection", selection},
       {"reward_scale", c.reward_scale},
       {"gamma", c.gamma},
       {"action_levels",
@@ -390,7 +452,7 @@ int run_train(train_cli& c, const CLI::App& app) {
               << " s (" << static_cast<long long>(summary["steps_per_second"].get<double>()) << " steps/s), "
               << last.episodes << " episodes, recent return " << last.recent_mean_return << "; weights "
               << (out / "weights.img").string() << " ("
-              << (validated ? "the best validation, at " + std::to_string(logs.best_env_steps) + " steps"
+              << (validated ? "the best validation, at " + std::to_string(logs.candidates[chosen].env_steps) + " steps"
                             : std::string("the last network"))
               << "; float to kernel conversion max error " << std::setprecision(7) << conversion_error << ")"
               << std::endl;
@@ -459,6 +521,10 @@ command_runner setup_train(CLI::App& app) {
   opts.integer("--eval-q-episodes", c->eval_q_episodes, 0, 100000, "N",
                "validation episodes per weather for the overestimation measure");
   opts.whole_number("--eval-seed-base", c->eval_seed_base, "N", "first validation seed");
+  opts.integer("--select-candidates", c->final_candidates, 1, 100, "N",
+               "the best N validated networks are validated again at the end; the best of them is weights.img");
+  opts.integer("--select-episodes", c->final_episodes, 1, 100000, "N",
+               "episodes per weather of that final validation (its own seeds)");
   opts.whole_number("--checkpoint-every", c->checkpoint_every, "N",
                     "write DIR/checkpoint.bin every N env steps (0 = only when interrupted)");
   opts.text("--resume", c->resume, "FILE", "continue the run of this checkpoint (the same settings)");

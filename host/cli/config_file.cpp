@@ -25,9 +25,10 @@ bool plain(std::string_view v) {
 }  // namespace
 
 std::vector<config_setting> parse_config_text(std::string_view text, std::string_view command,
-                                              const std::string& what) {
+                                              const std::string& what, const std::vector<std::string>& foreign) {
   std::vector<config_setting> out;
   int line_no = 0;
+  bool in_foreign = false;
   // Messages are streamed: GCC 12's -Wrestrict misreads chains of string + on string_views.
   const auto fail = [&](const auto&... parts) {
     std::ostringstream m;
@@ -54,7 +55,9 @@ std::vector<config_setting> parse_config_text(std::string_view text, std::string
     if (line.front() == '[') {
       if (line.back() != ']') fail("a section header must end with ']'");
       const std::string_view section = trim(line.substr(1, line.size() - 2));
-      if (section != command) fail("section [", section, "] is not this command's ([", command, "])");
+      in_foreign = section != command;
+      if (in_foreign && std::find(foreign.begin(), foreign.end(), section) == foreign.end())
+        fail("section [", section, "] is not this command's ([", command, "])");
       continue;
     }
     const std::size_t eq = line.find('=');
@@ -75,7 +78,7 @@ std::vector<config_setting> parse_config_text(std::string_view text, std::string
         fail("'", name, "' is set twice (first on line ", s.line, ")");
       }
     }
-    out.push_back({line_no, std::string(name), std::string(value)});
+    out.push_back({line_no, in_foreign, std::string(name), std::string(value)});
   }
   return out;
 }

@@ -13,14 +13,17 @@ namespace cpsdrive::cli {
 
 struct config_setting {
   int line = 0;
+  bool foreign = false;  // from the section of another command the reader accepts (see below)
   std::string name;   // without the dashes: "lr"
   std::string value;  // unquoted
 };
 
 // Throws usage_error "<what>:<line>: <problem>" for a line that is not a setting, a header that names
-// another command, or a setting given twice.
+// another command (but one of `foreign`: e.g. eval reads a [train] file, taking the settings the two
+// share), or a setting given twice.
 std::vector<config_setting> parse_config_text(std::string_view text, std::string_view command,
-                                              const std::string& what);
+                                              const std::string& what,
+                                              const std::vector<std::string>& foreign = {});
 
 // "name = value" with the value quoted when it is not a plain number or word.
 std::string config_line(const std::string& name, const std::string& value);

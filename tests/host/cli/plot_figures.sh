@@ -12,9 +12,10 @@ fail() { echo "plot_figures: $*" >&2; exit 1; }
 mkdir -p "$work/res/runs" "$work/res/eval"
 "$cpsdrive" train --steps 30000 --learning-starts 5000 --envs 4 --max-steps 400 --eval-every 10000 \
   --eval-episodes 1 --out "$work/res/runs/ddqn" --quiet > /dev/null
-"$cpsdrive" eval --weights "$work/res/runs/ddqn/weights.img" --episodes 2 --max-steps 400 --q-episodes 1 \
+# gamma 0.9: a 50-step discount horizon, so 400-step episodes give overestimation samples.
+"$cpsdrive" eval --weights "$work/res/runs/ddqn/weights.img" --episodes 2 --max-steps 400 --q-episodes 1 --gamma 0.9 \
   --quiet --json > "$work/res/eval/ddqn.json"
-"$cpsdrive" eval --untrained --episodes 2 --max-steps 400 --q-episodes 1 --no-reference --quiet --json \
+"$cpsdrive" eval --untrained --episodes 2 --max-steps 400 --q-episodes 1 --gamma 0.9 --no-reference --quiet --json \
   > "$work/res/eval/untrained.json"
 /usr/bin/python3 "$plot" "$work/res" > "$work/out" || fail "plot-figures failed: $(cat "$work/out")"
 for f in fig5_collision_rate fig6_behaviour_similarity fig7_distance fig8_speed_regulation fig9_total_reward \

@@ -42,6 +42,18 @@ same "$work/a/weights.img" "$work/b/weights.img" "config.toml read back"
 grep -q '^lr = 0.001$' "$work/lr/config.toml" || fail "--lr on the command line did not win over the file"
 cmp -s "$work/a/last.img" "$work/lr/last.img" && fail "another lr trained the same network"
 
+# eval reads the run's config.toml: the task's settings (max-steps 500 here) and the network, nothing
+# of train's own (steps, lr, ...).
+"$cpsdrive" eval --config "$work/a/config.toml" --weights "$work/a/weights.img" --episodes 1 --q-episodes 0 \
+  --no-reference --quiet --json > "$work/eval.json"
+/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["timesteps"] <= 500 else 1)' \
+  "$work/eval.json" || fail "eval --config did not take the run's max-steps"
+printf '[train]\nsteps = 5\n[drive]\n' > "$work/mixed.toml"
+if "$cpsdrive" eval --config "$work/mixed.toml" --untrained --episodes 1 --quiet 2> "$work/err"; then
+  fail "eval accepted a [drive] section"
+fi
+grep -q "section \[drive\] is not this command's" "$work/err" || fail "eval [drive]: $(cat "$work/err")"
+
 # 2. Validation does not perturb training.
 "$cpsdrive" train --config "$work/small.toml" --eval-every 0 --out "$work/noval" --quiet > /dev/null
 same "$work/a/last.img" "$work/noval/last.img" "validation changed the training"
