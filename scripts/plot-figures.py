@@ -182,6 +182,7 @@ def validation_curves(plt, folder, path):
     axes[1].set_ylabel("behaviour similarity")
     axes[2].set_ylabel("overestimation\n(predicted Q - realized return)")
     axes[2].axhline(0.0, color="black", linewidth=0.8)
+    axes[2].set_yscale("symlog", linthresh=1.0)  # runs differ by orders of magnitude
     axes[2].set_xlabel("environment steps (millions)")
     axes[0].set_title("validation of the greedy network during training (held-out seeds)")
     for ax in axes:

@@ -481,7 +481,7 @@ command_runner setup_train(CLI::App& app) {
                "threads stepping the environments (same results for any count)");
   opts.whole_number("--seed", c->seed, "N", "seed of everything: envs, exploration, replay, initial weights");
   opts.real("--lr", c->lr, 1e-7, 1.0, "LR",
-            "learning rate (Adam for float, SGD with momentum 0.9 for fixed)");
+            "learning rate (Adam for float; SGD with momentum 0.9 for fixed, which needs about --lr 0.01)");
   opts.real("--lr-end-fraction", c->lr_end_fraction, 0.0, 1.0, "F",
             "the learning rate falls linearly to F x --lr");
   opts.integer("--batch", c->batch, 1, 4096, "N", "minibatch size");
