@@ -5,10 +5,10 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <map>
 #include <charconv>
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 namespace cpsdrive::cli {
@@ -170,8 +170,10 @@ std::map<const CLI::App*, foreign_config>& foreign_configs() {
 
 void option_set::config_file(std::string& path, const std::string& foreign_section,
                              const std::vector<std::string>& shared) {
-  std::string help = "read options from FILE (\"name = value\" lines; options given here win; see docs/cli.md)";
-  if (!foreign_section.empty()) help += "; also a `" + foreign_section + "` config.toml (the settings they share)";
+  std::string help =
+      "read options from FILE (\"name = value\" lines; options given here win; see docs/cli.md)";
+  if (!foreign_section.empty())
+    help += "; also a `" + foreign_section + "` config.toml (the settings they share)";
   app_.add_option("--config", path, help)->type_name("FILE")->check(not_empty());
   foreign_configs()[&app_] = {foreign_section, shared};
 }
@@ -179,13 +181,14 @@ void option_set::config_file(std::string& path, const std::string& foreign_secti
 namespace {
 
 bool given_on_line(const std::vector<std::string>& args, const std::string& option) {
-  return std::any_of(args.begin() + 1, args.end(), [&](const std::string& a) {
-    return a == option || a.rfind(option + "=", 0) == 0;
-  });
+  return std::any_of(args.begin() + 1, args.end(),
+                     [&](const std::string& a) { return a == option || a.rfind(option + "=", 0) == 0; });
 }
 
 // A flag takes no value (CLI11 2.1 gives flags a type size of 1 but expects no items).
-bool is_flag(const CLI::Option& o) { return o.get_items_expected_max() == 0; }
+bool is_flag(const CLI::Option& o) {
+  return o.get_items_expected_max() == 0;
+}
 
 }  // namespace
 
@@ -215,14 +218,14 @@ std::vector<std::string> with_config_settings(const CLI::App& command, const std
     if (s.foreign && std::find(foreign.shared.begin(), foreign.shared.end(), s.name) == foreign.shared.end())
       continue;  // a setting of the other command only
     if (o == nullptr || s.name == "config" || s.name == "help") {
-      throw usage_error(path + ":" + std::to_string(s.line) + ": unknown setting '" + s.name + "' (cpsdrive " +
-                        command.get_name() + " has no " + option + ")");
+      throw usage_error(path + ":" + std::to_string(s.line) + ": unknown setting '" + s.name +
+                        "' (cpsdrive " + command.get_name() + " has no " + option + ")");
     }
     if (given_on_line(args, option)) continue;
     if (is_flag(*o)) {
       if (s.value != "true" && s.value != "false") {
-        throw usage_error(path + ":" + std::to_string(s.line) + ": '" + s.name + "' is a switch: true or false, not '" +
-                          s.value + "'");
+        throw usage_error(path + ":" + std::to_string(s.line) + ": '" + s.name +
+                          "' is a switch: true or false, not '" + s.value + "'");
       }
       if (s.value == "true") out.push_back(option);
     } else {

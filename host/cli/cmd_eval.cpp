@@ -92,8 +92,8 @@ policy_results evaluate(const eval_options& o, const std::vector<sim::weather>& 
                         const std::string& who) {
   progress_line progress("eval (" + who + "):", "episodes");
   policy_results out;
-  static_cast<rl::weathers_evaluation&>(out) =
-      rl::evaluate_weathers(env_of(o), skies, o.episodes, o.seed_base, policy, [&](std::int64_t done, std::int64_t total) {
+  static_cast<rl::weathers_evaluation&>(out) = rl::evaluate_weathers(
+      env_of(o), skies, o.episodes, o.seed_base, policy, [&](std::int64_t done, std::int64_t total) {
         if (!o.quiet) progress.update(done, total);
       });
   out.label = who;
@@ -213,10 +213,10 @@ int run_eval(const eval_options& o) {
     };
     ref = std::make_unique<policy_results>(evaluate(o, skies, reference, "reference"));
   }
-  const rl::q_accuracy qa =
-      backend && o.q_episodes > 0
-          ? rl::measure_q_accuracy(*backend, env_of(o), skies, o.q_episodes, o.seed_base, o.gamma, o.reward_scale)
-          : rl::q_accuracy{};
+  const rl::q_accuracy qa = backend && o.q_episodes > 0
+                                ? rl::measure_q_accuracy(*backend, env_of(o), skies, o.q_episodes,
+                                                         o.seed_base, o.gamma, o.reward_scale)
+                                : rl::q_accuracy{};
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!o.csv.empty()) base::write_file_atomically(o.csv, episodes_csv(agent, ref.get()), "eval --csv");
 

@@ -8,10 +8,10 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <limits>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -23,8 +23,8 @@
 #include "cpsdrive/base/atomic_file.hpp"
 #include "cpsdrive/base/read_file.hpp"
 #include "cpsdrive/host/rl/byte_io.hpp"
-#include "cpsdrive/host/rl/driving_evaluation.hpp"
 #include "cpsdrive/host/rl/demonstrations.hpp"
+#include "cpsdrive/host/rl/driving_evaluation.hpp"
 #include "cpsdrive/host/rl/kernel_networks.hpp"
 #include "cpsdrive/host/rl/platoon_vector_env.hpp"
 #include "cpsdrive/host/rl/trainer.hpp"
@@ -67,11 +67,11 @@ struct train_cli {
   double margin = 0.8;
   double margin_weight = 1.0;
   std::uint64_t eval_every = 250'000;  // validation every N env steps (0 = none: the last network is kept)
-  int eval_episodes = 20;             // per weather
-  int eval_q_episodes = 2;            // per weather, for the overestimation measure
+  int eval_episodes = 20;              // per weather
+  int eval_q_episodes = 2;             // per weather, for the overestimation measure
   std::uint64_t eval_seed_base = 2'000'000;
-  int final_candidates = 5;  // the best periodic validations kept for the final selection
-  int final_episodes = 100;  // per weather, in the final selection
+  int final_candidates = 5;            // the best periodic validations kept for the final selection
+  int final_episodes = 100;            // per weather, in the final selection
   std::uint64_t checkpoint_every = 0;  // env steps (0 = only when interrupted)
   std::string resume;
   std::string config;
@@ -82,7 +82,7 @@ struct train_cli {
 
 // The settings that do not change what is trained (where it goes, how it is shown, how it is run):
 // left out of the resume check, so a run may be resumed into another folder or with more threads.
-const std::vector<std::string> presentation_settings{"out", "quiet", "json", "threads", "checkpoint-every",
+const std::vector<std::string> presentation_settings{"out",   "quiet", "json", "threads", "checkpoint-every",
                                                      "resume"};
 
 // The final selection's seeds: eval_seed_base + this onwards, apart from the periodic validation's.
@@ -90,7 +90,9 @@ constexpr std::uint64_t final_seed_offset = 500'000;
 
 // Set by SIGINT / SIGTERM; the trainer reads it once per step.
 std::atomic<bool> interrupted{false};
-extern "C" void on_interrupt(int) { interrupted.store(true, std::memory_order_relaxed); }
+extern "C" void on_interrupt(int) {
+  interrupted.store(true, std::memory_order_relaxed);
+}
 
 rl::trainer_config trainer_config_of(const train_cli& c, rl::backend_kind backend) {
   rl::trainer_config t;
@@ -218,8 +220,8 @@ struct run_logs {
       std::string la, lb;
       while (std::getline(a, la) && std::getline(b, lb) && la == lb) {
       }
-      throw usage_error("--resume '" + checkpoint + "': written with other settings: the checkpoint has '" + la +
-                        "', this run '" + lb + "'");
+      throw usage_error("--resume '" + checkpoint + "': written with other settings: the checkpoint has '" +
+                        la + "', this run '" + lb + "'");
     }
     episodes_csv.str(text("episodes.csv"));
     episodes_csv.seekp(0, std::ios::end);
@@ -286,7 +288,8 @@ int run_train(train_cli& c, const CLI::App& app) {
   rl::platoon_vector_env env(env_config, c.envs, c.threads);
   run_logs logs;
   logs.settings = effective_config(app, presentation_settings);
-  logs.episodes_csv << "episode,env_steps,seed,total_reward,steps,collision,off_road,truncated,mean_speed_mps\n";
+  logs.episodes_csv
+      << "episode,env_steps,seed,total_reward,steps,collision,off_road,truncated,mean_speed_mps\n";
   logs.progress_csv
       << "env_steps,gradient_steps,episodes,epsilon,recent_mean_return,steps_per_second,td_loss,q_mean\n";
   logs.validation_csv << "env_steps,collision_rate,behaviour_similarity,speed_ratio,speed_std,total_reward,"
@@ -299,12 +302,12 @@ int run_train(train_cli& c, const CLI::App& app) {
   rl::trainer_hooks hooks;
   hooks.on_progress = [&](const rl::train_progress& p) {
     for (const rl::platoon_episode_record& e : env.take_finished()) {
-      logs.episodes_csv << ++logs.episode << "," << p.env_steps << "," << e.seed << "," << e.total_reward << ","
-                        << e.steps << "," << e.collision << "," << e.off_road << "," << e.truncated << ","
-                        << e.mean_speed_mps << "\n";
+      logs.episodes_csv << ++logs.episode << "," << p.env_steps << "," << e.seed << "," << e.total_reward
+                        << "," << e.steps << "," << e.collision << "," << e.off_road << "," << e.truncated
+                        << "," << e.mean_speed_mps << "\n";
     }
-    logs.progress_csv << p.env_steps << "," << p.gradient_steps << "," << p.episodes << "," << p.epsilon << ","
-                      << p.recent_mean_return << "," << p.steps_per_second << "," << p.td_loss << ","
+    logs.progress_csv << p.env_steps << "," << p.gradient_steps << "," << p.episodes << "," << p.epsilon
+                      << "," << p.recent_mean_return << "," << p.steps_per_second << "," << p.td_loss << ","
                       << p.q_mean << "\n";
     if (!c.quiet) std::cerr << describe_progress(p, c.steps) << std::endl;
   };
@@ -312,14 +315,15 @@ int run_train(train_cli& c, const CLI::App& app) {
     // The greedy network on validation seeds (neither the training's nor eval's): the best is kept.
     const rl::weathers_evaluation v = rl::evaluate_weathers(env_of, skies, c.eval_episodes, c.eval_seed_base,
                                                             rl::greedy_driving_policy(*backend));
-    const rl::q_accuracy q = rl::measure_q_accuracy(*backend, env_of, skies, c.eval_q_episodes, c.eval_seed_base,
-                                                    c.gamma, c.reward_scale);
+    const rl::q_accuracy q = rl::measure_q_accuracy(*backend, env_of, skies, c.eval_q_episodes,
+                                                    c.eval_seed_base, c.gamma, c.reward_scale);
     const sim::aggregate_summary& a = v.all;
     logs.validation_csv << p.env_steps << "," << a.collision_rate << "," << a.behaviour_similarity.mean << ","
-                        << a.speed_ratio.mean << "," << a.speed_std_mps.mean << "," << a.total_reward.mean << ","
-                        << a.timesteps.mean << "," << q.mean_predicted_q << "," << q.mean_discounted_return << ","
-                        << q.overestimation() << "," << v.per_weather[0].collision_rate << ","
-                        << v.per_weather[1].collision_rate << "," << v.per_weather[2].collision_rate << "\n";
+                        << a.speed_ratio.mean << "," << a.speed_std_mps.mean << "," << a.total_reward.mean
+                        << "," << a.timesteps.mean << "," << q.mean_predicted_q << ","
+                        << q.mean_discounted_return << "," << q.overestimation() << ","
+                        << v.per_weather[0].collision_rate << "," << v.per_weather[1].collision_rate << ","
+                        << v.per_weather[2].collision_rate << "\n";
     const validation_score score{a.collision_rate, a.behaviour_similarity.mean};
     const bool best = logs.offer({score, p.env_steps,
                                   nlohmann::json{{"env_steps", p.env_steps},
@@ -332,10 +336,11 @@ int run_train(train_cli& c, const CLI::App& app) {
                                   rl::network_weight_image(*backend, net)},
                                  static_cast<std::size_t>(c.final_candidates));
     if (!c.quiet) {
-      std::cerr << "validate: " << p.env_steps << " steps: collision rate " << std::fixed << std::setprecision(3)
-                << a.collision_rate << ", behaviour similarity " << a.behaviour_similarity.mean << ", speed "
-                << a.speed_ratio.mean << " x the master's, overestimation " << std::setprecision(2)
-                << q.overestimation() << (best ? " (best so far)" : "") << std::endl;
+      std::cerr << "validate: " << p.env_steps << " steps: collision rate " << std::fixed
+                << std::setprecision(3) << a.collision_rate << ", behaviour similarity "
+                << a.behaviour_similarity.mean << ", speed " << a.speed_ratio.mean
+                << " x the master's, overestimation " << std::setprecision(2) << q.overestimation()
+                << (best ? " (best so far)" : "") << std::endl;
     }
     return false;
   };
@@ -349,7 +354,8 @@ int run_train(train_cli& c, const CLI::App& app) {
     }
   }
   const auto write_checkpoint = [&] {
-    base::write_file_atomically(out / "checkpoint.bin", trainer.save_checkpoint(logs.save()), "train checkpoint");
+    base::write_file_atomically(out / "checkpoint.bin", trainer.save_checkpoint(logs.save()),
+                                "train checkpoint");
   };
 
   // Ctrl-C (or a scheduler's SIGTERM) ends the run at the next step with a checkpoint to resume from.
@@ -386,8 +392,8 @@ int run_train(train_cli& c, const CLI::App& app) {
     validation_score best_final;
     for (std::size_t k = 0; k < logs.candidates.size(); ++k) {
       const candidate& cand = logs.candidates[k];
-      const std::unique_ptr<rl::q_backend> network =
-          rl::network_from_image(net, cand.image, "candidate at " + std::to_string(cand.env_steps) + " steps");
+      const std::unique_ptr<rl::q_backend> network = rl::network_from_image(
+          net, cand.image, "candidate at " + std::to_string(cand.env_steps) + " steps");
       const rl::weathers_evaluation v =
           rl::evaluate_weathers(env_of, skies, c.final_episodes, c.eval_seed_base + final_seed_offset,
                                 rl::greedy_driving_policy(*network));
@@ -452,7 +458,8 @@ int run_train(train_cli& c, const CLI::App& app) {
               << " s (" << static_cast<long long>(summary["steps_per_second"].get<double>()) << " steps/s), "
               << last.episodes << " episodes, recent return " << last.recent_mean_return << "; weights "
               << (out / "weights.img").string() << " ("
-              << (validated ? "the best validation, at " + std::to_string(logs.candidates[chosen].env_steps) + " steps"
+              << (validated ? "the best validation, at " + std::to_string(logs.candidates[chosen].env_steps) +
+                                  " steps"
                             : std::string("the last network"))
               << "; float to kernel conversion max error " << std::setprecision(7) << conversion_error << ")"
               << std::endl;
@@ -515,14 +522,16 @@ command_runner setup_train(CLI::App& app) {
   opts.real("--margin", c->margin, 0.0, 1.99, "M", "DQfD's margin l(a_E, a) for a != a_E");
   opts.real("--margin-weight", c->margin_weight, 0.0, 1.99, "L",
             "weight of the large-margin loss (0 = TD only)");
-  opts.whole_number("--eval-every", c->eval_every, "N",
-                    "validate the greedy network every N env steps and keep the best as weights.img (0 = off)");
+  opts.whole_number(
+      "--eval-every", c->eval_every, "N",
+      "validate the greedy network every N env steps and keep the best as weights.img (0 = off)");
   opts.integer("--eval-episodes", c->eval_episodes, 1, 100000, "N", "validation episodes per weather");
   opts.integer("--eval-q-episodes", c->eval_q_episodes, 0, 100000, "N",
                "validation episodes per weather for the overestimation measure");
   opts.whole_number("--eval-seed-base", c->eval_seed_base, "N", "first validation seed");
-  opts.integer("--select-candidates", c->final_candidates, 1, 100, "N",
-               "the best N validated networks are validated again at the end; the best of them is weights.img");
+  opts.integer(
+      "--select-candidates", c->final_candidates, 1, 100, "N",
+      "the best N validated networks are validated again at the end; the best of them is weights.img");
   opts.integer("--select-episodes", c->final_episodes, 1, 100000, "N",
                "episodes per weather of that final validation (its own seeds)");
   opts.whole_number("--checkpoint-every", c->checkpoint_every, "N",

@@ -25,7 +25,8 @@ bool plain(std::string_view v) {
 }  // namespace
 
 std::vector<config_setting> parse_config_text(std::string_view text, std::string_view command,
-                                              const std::string& what, const std::vector<std::string>& foreign) {
+                                              const std::string& what,
+                                              const std::vector<std::string>& foreign) {
   std::vector<config_setting> out;
   int line_no = 0;
   bool in_foreign = false;

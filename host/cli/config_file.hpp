@@ -14,8 +14,8 @@ namespace cpsdrive::cli {
 struct config_setting {
   int line = 0;
   bool foreign = false;  // from the section of another command the reader accepts (see below)
-  std::string name;   // without the dashes: "lr"
-  std::string value;  // unquoted
+  std::string name;      // without the dashes: "lr"
+  std::string value;     // unquoted
 };
 
 // Throws usage_error "<what>:<line>: <problem>" for a line that is not a setting, a header that names

@@ -133,11 +133,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       break;
     case 4:
       check_state(
-          blob, [](const std::string& b) { replay().restore_state(b); }, [] { return replay().save_state(); });
+          blob, [](const std::string& b) { replay().restore_state(b); },
+          [] { return replay().save_state(); });
       break;
     case 5:
       check_state(
-          blob, [](const std::string& b) { queues().restore_state(b); }, [] { return queues().save_state(); });
+          blob, [](const std::string& b) { queues().restore_state(b); },
+          [] { return queues().save_state(); });
       break;
     case 6:
       check_state(

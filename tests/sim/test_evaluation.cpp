@@ -82,7 +82,7 @@ TEST_CASE("full throttle in the lane rear-ends the master car and the end names 
   cfg.world.traffic_cars = 0;  // nothing but the leader to hit
   platoon_env env{cfg};
   reference_driver_params keep_lane{};
-  keep_lane.lane_changes = false;  // it would overtake
+  keep_lane.lane_changes = false;        // it would overtake
   reference_driver steering{keep_lane};  // keeps the lane; the pedals are ours
   const controls_policy ram = [&](const platoon_env& e) {
     if (e.sim_world().state().step == 0) steering.reset(e.sim_world());

@@ -21,10 +21,10 @@ weathers_evaluation evaluate_all(const env_of_weather& env_of, const std::vector
   for (int k = 0; k < episodes; ++k) seeds.push_back(seed_base + static_cast<std::uint64_t>(k));
   for (const sim::weather sky : skies) {
     sim::platoon_env env(env_of(sky));
-    const sim::evaluation_result r =
-        sim::evaluate_policy(env, policy, sim::reference_driver_params{}, seeds, [&](std::size_t, std::size_t) {
-          if (progress) progress(++done, total);
-        });
+    const sim::evaluation_result r = sim::evaluate_policy(env, policy, sim::reference_driver_params{}, seeds,
+                                                          [&](std::size_t, std::size_t) {
+                                                            if (progress) progress(++done, total);
+                                                          });
     out.per_weather.push_back(r.aggregate);
     out.ends_per_weather.emplace_back();
     for (const sim::evaluated_episode& e : r.episodes) {
@@ -41,14 +41,14 @@ weathers_evaluation evaluate_all(const env_of_weather& env_of, const std::vector
 }  // namespace
 
 weathers_evaluation evaluate_weathers(const env_of_weather& env_of, const std::vector<sim::weather>& skies,
-                                      int episodes, std::uint64_t seed_base, const sim::discrete_policy& policy,
-                                      const episode_progress& progress) {
+                                      int episodes, std::uint64_t seed_base,
+                                      const sim::discrete_policy& policy, const episode_progress& progress) {
   return evaluate_all(env_of, skies, episodes, seed_base, policy, progress);
 }
 
 weathers_evaluation evaluate_weathers(const env_of_weather& env_of, const std::vector<sim::weather>& skies,
-                                      int episodes, std::uint64_t seed_base, const sim::controls_policy& policy,
-                                      const episode_progress& progress) {
+                                      int episodes, std::uint64_t seed_base,
+                                      const sim::controls_policy& policy, const episode_progress& progress) {
   return evaluate_all(env_of, skies, episodes, seed_base, policy, progress);
 }
 

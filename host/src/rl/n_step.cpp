@@ -11,7 +11,7 @@ namespace {
 constexpr base::arg_check require{"cpsdrive::host::rl n_step_assembler"};
 constexpr const char* state_tag = "nstep";
 constexpr std::uint32_t state_version = 1;
-}
+}  // namespace
 
 n_step_assembler::n_step_assembler(std::size_t n_envs, unsigned n_inputs, unsigned n, double gamma)
     : n_inputs_(n_inputs), n_(n), gamma_(gamma) {
@@ -79,9 +79,9 @@ void n_step_assembler::restore_state(const std::string& bytes) {
   const auto inputs = r.get<unsigned>("inputs");
   const auto n = r.get<unsigned>("n");
   r.expect(envs == queues_.size() && inputs == n_inputs_ && n == n_,
-           "a state of " + std::to_string(envs) + " envs, " + std::to_string(inputs) + " inputs, n = " +
-               std::to_string(n) + "; this run has " + std::to_string(queues_.size()) + ", " +
-               std::to_string(n_inputs_) + ", " + std::to_string(n_));
+           "a state of " + std::to_string(envs) + " envs, " + std::to_string(inputs) +
+               " inputs, n = " + std::to_string(n) + "; this run has " + std::to_string(queues_.size()) +
+               ", " + std::to_string(n_inputs_) + ", " + std::to_string(n_));
   std::vector<queue> queues = queues_;
   for (queue& q : queues) {
     q.head = static_cast<std::size_t>(r.get<std::uint64_t>("queue head"));

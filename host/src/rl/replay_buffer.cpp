@@ -12,7 +12,7 @@ namespace {
 constexpr base::arg_check require{"cpsdrive::host::rl replay_buffer"};
 constexpr const char* state_tag = "replay";
 constexpr std::uint32_t state_version = 1;
-}
+}  // namespace
 
 replay_buffer::replay_buffer(const replay_config& c) : c_(c), rng_(c.seed) {
   require(c.capacity > 0, "capacity must be > 0");
@@ -182,8 +182,8 @@ std::uint64_t replay_buffer::content_hash() const {
   const auto bytes = [](const auto& v) {
     return std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0]));
   };
-  std::uint64_t h = fnv1a64(std::string_view(reinterpret_cast<const char*>(states_.data()),
-                                             size_ * c_.n_inputs * sizeof(float)));
+  std::uint64_t h = fnv1a64(
+      std::string_view(reinterpret_cast<const char*>(states_.data()), size_ * c_.n_inputs * sizeof(float)));
   h ^= fnv1a64(bytes(actions_)) * 3 + fnv1a64(bytes(rewards_)) * 5 + fnv1a64(bytes(discounts_)) * 7 + size_;
   return h;
 }

@@ -238,7 +238,8 @@ void dqn_trainer::loop::vector_step_once() {
         c.demonstrations->sample(c.batch_size - own_count, 1.0, demo_batch, demo_indices);
         concatenate(batch, demo_batch, mixed);
         backend.train(mixed, options, report);
-        own_td.assign(report.td_errors.begin(), report.td_errors.begin() + static_cast<std::ptrdiff_t>(own_count));
+        own_td.assign(report.td_errors.begin(),
+                      report.td_errors.begin() + static_cast<std::ptrdiff_t>(own_count));
         buffer.update_priorities(indices, own_td);
       } else {
         buffer.sample(c.batch_size, beta(p.env_steps), batch, indices);
@@ -281,7 +282,9 @@ bool dqn_trainer::finished() const {
   return loop_->stopped_by_eval || loop_->p.env_steps >= loop_->c.total_timesteps;
 }
 
-const train_progress& dqn_trainer::progress() const { return loop_->p; }
+const train_progress& dqn_trainer::progress() const {
+  return loop_->p;
+}
 
 train_progress dqn_trainer::run(std::uint64_t until, const std::atomic<bool>* stop) {
   loop& l = *loop_;
@@ -298,7 +301,9 @@ namespace {
 constexpr const char* checkpoint_tag = "dqnckpt";
 constexpr std::uint32_t checkpoint_version = 1;
 
-void put_text(byte_writer& w, std::string_view text) { w.put_array(text.data(), text.size()); }
+void put_text(byte_writer& w, std::string_view text) {
+  w.put_array(text.data(), text.size());
+}
 
 std::string get_text(byte_reader& r, std::string_view field) {
   const std::vector<char> v = r.get_vector<char>(std::size_t{1} << 40, field);
@@ -312,7 +317,8 @@ std::string first_difference(const std::string& saved, const std::string& mine) 
   for (;;) {
     const bool ga = static_cast<bool>(std::getline(a, la)), gb = static_cast<bool>(std::getline(b, lb));
     if (!ga && !gb) return "the configuration differs";
-    if (la != lb || ga != gb) return "the checkpoint has " + (ga ? la : "nothing") + ", this run " + (gb ? lb : "nothing");
+    if (la != lb || ga != gb)
+      return "the checkpoint has " + (ga ? la : "nothing") + ", this run " + (gb ? lb : "nothing");
   }
 }
 }  // namespace
@@ -370,8 +376,9 @@ std::string dqn_trainer::restore_checkpoint(std::string_view bytes) {
   r.expect(envs == l.n_envs,
            "a run of " + std::to_string(envs) + " envs, this run has " + std::to_string(l.n_envs));
   const auto rows = r.get<std::uint64_t>("observation size");
-  r.expect(rows == static_cast<std::uint64_t>(l.obs.rows()), "observations of " + std::to_string(rows) + " inputs, this run has " +
-                                     std::to_string(l.obs.rows()));
+  r.expect(
+      rows == static_cast<std::uint64_t>(l.obs.rows()),
+      "observations of " + std::to_string(rows) + " inputs, this run has " + std::to_string(l.obs.rows()));
   matrix_f obs(l.obs.rows(), l.obs.cols());
   r.get_array(obs.data(), static_cast<std::size_t>(obs.size()), "observations");
   std::vector<double> episode_return(l.n_envs);

@@ -136,9 +136,13 @@ TEST_CASE("a resumed run with demonstrations on the fixed-point back end ends bi
   c.seed = 2;
   // stop_at: 0 = no stop; else stop when env_steps reach stop_at - 1 (so 1: right after pre-training);
   // flag_stop: the stop flag set before the first step (nothing done yet).
-  const auto run = [&](std::uint64_t stop_at, bool flag_stop) {
+  const auto demonstrations = [&] {
     replay_buffer demos(replay_config{set.transitions(), 16, false, 0.6, 1e-6, 3});
     fill_demonstration_buffer(set, sim::action_levels{}, 0.99f, 0.01f, demos);
+    return demos;
+  };
+  const auto run = [&](std::uint64_t stop_at, bool flag_stop) {
+    replay_buffer demos = demonstrations();
     c.demonstrations = &demos;
     std::unique_ptr<q_backend> backend = make_network(net);
     platoon_vector_env env(env_cfg, 2);
@@ -155,8 +159,7 @@ TEST_CASE("a resumed run with demonstrations on the fixed-point back end ends bi
     }
     const std::string checkpoint = t.save_checkpoint();
     // A new everything, the demonstrations refilled from the set (their sampling stream restored).
-    replay_buffer demos2(replay_config{set.transitions(), 16, false, 0.6, 1e-6, 3});
-    fill_demonstration_buffer(set, sim::action_levels{}, 0.99f, 0.01f, demos2);
+    replay_buffer demos2 = demonstrations();
     c.demonstrations = &demos2;
     std::unique_ptr<q_backend> backend2 = make_network(net);
     platoon_vector_env env2(env_cfg, 2);
@@ -185,8 +188,8 @@ TEST_CASE("a corrupt, truncated or foreign checkpoint is refused by name and cha
 
   std::string flipped = good;
   flipped[flipped.size() / 2] = static_cast<char>(flipped[flipped.size() / 2] ^ 0x10);
-  CHECK_THROWS_WITH(t.restore_checkpoint(flipped), Catch::Contains("trainer checkpoint") &&
-                                                       Catch::Contains("checksum mismatch"));
+  CHECK_THROWS_WITH(t.restore_checkpoint(flipped),
+                    Catch::Contains("trainer checkpoint") && Catch::Contains("checksum mismatch"));
   CHECK_THROWS_WITH(t.restore_checkpoint(good.substr(0, good.size() - 100)),
                     Catch::Contains("checksum mismatch"));
   CHECK_THROWS_WITH(t.restore_checkpoint(env_before), Catch::Contains("wrong tag"));
@@ -197,8 +200,8 @@ TEST_CASE("a corrupt, truncated or foreign checkpoint is refused by name and cha
   auto net2 = cartpole_net();
   cartpole_vector_env env2(3);
   dqn_trainer t2(*net2, env2, other);
-  CHECK_THROWS_WITH(t2.restore_checkpoint(good), Catch::Contains("another configuration") &&
-                                                     Catch::Contains("learning_rate="));
+  CHECK_THROWS_WITH(t2.restore_checkpoint(good),
+                    Catch::Contains("another configuration") && Catch::Contains("learning_rate="));
   cartpole_vector_env env4(4);
   auto net4 = cartpole_net();
   dqn_trainer t4(*net4, env4, c);
@@ -237,7 +240,8 @@ TEST_CASE("replay and n-step state round-trip exactly and refuse another shape",
   CHECK_THROWS_WITH(wider.restore_state(a.save_state()), Catch::Contains("states of 2 inputs"));
 
   n_step_assembler q1(2, 2, 3, 0.9), q2(2, 2, 3, 0.9), q3(2, 2, 4, 0.9);
-  replay_buffer out1(replay_config{10, 2, false, 0.6, 1e-6, 1}), out2(replay_config{10, 2, false, 0.6, 1e-6, 1});
+  replay_buffer out1(replay_config{10, 2, false, 0.6, 1e-6, 1}),
+      out2(replay_config{10, 2, false, 0.6, 1e-6, 1});
   q1.push(0, s, 1, 1.0f, n, false, false, out1);
   q1.push(1, n, 2, 2.0f, s, false, false, out1);
   q2.restore_state(q1.save_state());

@@ -75,8 +75,8 @@ struct episode_summary {
   double total_reward = 0.0;
   double distance_m = 0.0;
   double mean_speed_mps = 0.0;
-  double speed_std_mps = 0.0;         // population std over the episode's steps
-  double mean_leader_speed_mps = 0.0; // the master car's mean speed over the same steps
+  double speed_std_mps = 0.0;          // population std over the episode's steps
+  double mean_leader_speed_mps = 0.0;  // the master car's mean speed over the same steps
   // mean_speed_mps / mean_leader_speed_mps (0 when the leader stood still throughout): the issue's
   // "mean speed within 10% of the master car's" is |speed_ratio - 1| <= 0.1.
   double speed_ratio = 0.0;

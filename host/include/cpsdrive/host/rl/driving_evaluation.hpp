@@ -33,10 +33,12 @@ struct weathers_evaluation {
 // with (done, total).
 using episode_progress = std::function<void(std::int64_t, std::int64_t)>;
 weathers_evaluation evaluate_weathers(const env_of_weather& env_of, const std::vector<sim::weather>& skies,
-                                      int episodes, std::uint64_t seed_base, const sim::discrete_policy& policy,
+                                      int episodes, std::uint64_t seed_base,
+                                      const sim::discrete_policy& policy,
                                       const episode_progress& progress = {});
 weathers_evaluation evaluate_weathers(const env_of_weather& env_of, const std::vector<sim::weather>& skies,
-                                      int episodes, std::uint64_t seed_base, const sim::controls_policy& policy,
+                                      int episodes, std::uint64_t seed_base,
+                                      const sim::controls_policy& policy,
                                       const episode_progress& progress = {});
 
 // The greedy policy of a Q-network (argmax, ties to the lowest action).
