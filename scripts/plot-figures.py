@@ -25,10 +25,10 @@ import sys
 WEATHERS = ("clear", "rain", "fog")
 # The paper's Figs. 5-10, in its order: key in the eval JSON, axis label, file name.
 FIGURES = [
-    ("collision_rate", "collision rate (collided episodes / episodes)", "fig5_collision_rate.png"),
-    ("behaviour_similarity", "behaviour similarity to the reference driver (Eq. 16)", "fig6_behaviour_similarity.png"),
+    ("collision_rate", "collision rate (collided / episodes)", "fig5_collision_rate.png"),
+    ("behaviour_similarity", "behaviour similarity (Eq. 16)", "fig6_behaviour_similarity.png"),
     ("distance_m", "distance per episode (m)", "fig7_distance.png"),
-    ("speed_std", "speed regulation: speed standard deviation (m/s), lower is better", "fig8_speed_regulation.png"),
+    ("speed_std", "speed std (m/s), lower is steadier", "fig8_speed_regulation.png"),
     ("total_reward", "total reward per episode (Eq. 19)", "fig9_total_reward.png"),
     ("timesteps", "timesteps per episode (20 ms steps)", "fig10_timesteps.png"),
 ]
@@ -106,7 +106,7 @@ def bar_figure(plt, evals, key, ylabel, path, order):
     ax.set_xlabel("weather")
     ax.set_ylabel(ylabel)
     ax.grid(axis="y", alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, bbox_to_anchor=(1.01, 1.0), loc="upper left")  # beside the bars, never on them
     save(fig, path)
     plt.close(fig)
 
