@@ -3,7 +3,7 @@
 #  - config.toml, which every run writes, read back with --config trains the same network;
 #  - validation (--eval-every) picks weights.img without changing the training (last.img);
 #  - a run resumed from its checkpoint ends with the same bytes as the one that never stopped;
-#  - SIGINT stops a run with exit 130 and a checkpoint, and resuming it gives the same bytes too;
+#  - SIGINT stops a run with exit 130 and a checkpoint, which resumes;
 #  - a resume with other settings, and bad configuration files, are refused by name.
 # Usage: train_resume.sh path/to/cpsdrive
 set -eu
@@ -16,14 +16,15 @@ same() { cmp -s "$1" "$2" || fail "$1 and $2 differ ($3)"; }
 rates_out() { cut -d, -f1-5,7- "$1"; }
 
 cat > "$work/small.toml" <<'TOML'
-# a small run: 4 envs of 500-step episodes
+# a small run: 4 envs of 300-step episodes (small enough for the ASan build too)
 [train]
-steps = 40000
-learning-starts = 5000
-eval-every = 20000
-eval-episodes = 2
+steps = 16000
+learning-starts = 2000
+eval-every = 8000
+eval-episodes = 1
+select-episodes = 2
 envs = 4
-max-steps = 500
+max-steps = 300
 TOML
 "$cpsdrive" train --config "$work/small.toml" --out "$work/a" --quiet > /dev/null
 for f in weights.img last.img backend.state episodes.csv progress.csv validation.csv config.toml train.json; do
@@ -31,7 +32,7 @@ for f in weights.img last.img backend.state episodes.csv progress.csv validation
 done
 [ "$(wc -l < "$work/a/validation.csv")" -eq 3 ] || fail "expected a header and 2 validation rows"
 grep -q '^lr = 0.0001$' "$work/a/config.toml" || fail "config.toml lacks the default lr"
-grep -q '^steps = 40000$' "$work/a/config.toml" || fail "config.toml lacks the file's steps"
+grep -q '^steps = 16000$' "$work/a/config.toml" || fail "config.toml lacks the file's steps"
 
 # 1. The written config trains the same network.
 "$cpsdrive" train --config "$work/a/config.toml" --out "$work/b" --quiet > /dev/null
@@ -42,11 +43,11 @@ same "$work/a/weights.img" "$work/b/weights.img" "config.toml read back"
 grep -q '^lr = 0.001$' "$work/lr/config.toml" || fail "--lr on the command line did not win over the file"
 cmp -s "$work/a/last.img" "$work/lr/last.img" && fail "another lr trained the same network"
 
-# eval reads the run's config.toml: the task's settings (max-steps 500 here) and the network, nothing
+# eval reads the run's config.toml: the task's settings (max-steps 300 here) and the network, nothing
 # of train's own (steps, lr, ...).
 "$cpsdrive" eval --config "$work/a/config.toml" --weights "$work/a/weights.img" --episodes 1 --q-episodes 0 \
   --no-reference --quiet --json > "$work/eval.json"
-/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["timesteps"] <= 500 else 1)' \
+/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["timesteps"] <= 300 else 1)' \
   "$work/eval.json" || fail "eval --config did not take the run's max-steps"
 printf '[train]\nsteps = 5\n[drive]\n' > "$work/mixed.toml"
 if "$cpsdrive" eval --config "$work/mixed.toml" --untrained --episodes 1 --quiet 2> "$work/err"; then
@@ -58,8 +59,8 @@ grep -q "section \[drive\] is not this command's" "$work/err" || fail "eval [dri
 "$cpsdrive" train --config "$work/small.toml" --eval-every 0 --out "$work/noval" --quiet > /dev/null
 same "$work/a/last.img" "$work/noval/last.img" "validation changed the training"
 
-# 3. Checkpoint at 20000 (the only one of a 40000-step run), resume into another folder.
-"$cpsdrive" train --config "$work/small.toml" --checkpoint-every 20000 --out "$work/c" --quiet > /dev/null
+# 3. Checkpoint at 8000 (the only one of a 16000-step run), resume into another folder.
+"$cpsdrive" train --config "$work/small.toml" --checkpoint-every 8000 --out "$work/c" --quiet > /dev/null
 same "$work/a/last.img" "$work/c/last.img" "checkpointing changed the training"
 [ -s "$work/c/checkpoint.bin" ] || fail "no checkpoint.bin"
 "$cpsdrive" train --config "$work/small.toml" --resume "$work/c/checkpoint.bin" --out "$work/d" --quiet > /dev/null
@@ -70,38 +71,44 @@ rates_out "$work/a/progress.csv" > "$work/pa"
 rates_out "$work/d/progress.csv" > "$work/pd"
 same "$work/pa" "$work/pd" "resumed progress.csv"
 
-# 4. SIGINT: exit 130, a checkpoint, and the resumed run ends the same as an uninterrupted one. The
-#    signal is sent once the first progress line is out (the handler is installed by then).
-"$cpsdrive" train --config "$work/small.toml" --steps 150000 --eval-every 50000 --out "$work/whole" --quiet \
-  > /dev/null
-"$cpsdrive" train --config "$work/small.toml" --steps 150000 --eval-every 50000 --out "$work/long" \
+# 4. SIGINT: exit 130, a checkpoint and the hint, no final outputs; the checkpoint resumes (and a
+#    resumed run stops the same way). Bit-identity after a stop is the C++ tests' (test_checkpoint.cpp:
+#    the stop flag, then save and restore); here the run is long, so the signal always lands mid-run.
+#    It is sent once a progress line is out (the handler is installed by then).
+interrupt_after_progress() {  # interrupt_after_progress ERR_FILE PID
+  tries=0
+  until grep -q '^train: [0-9]*/3000000 steps' "$1"; do
+    tries=$((tries + 1))
+    [ "$tries" -lt 1200 ] || fail "no progress line within 120 s"
+    sleep 0.1
+  done
+  kill -INT "$2"
+  rc=0
+  wait "$2" || rc=$?
+  [ "$rc" -eq 130 ] || fail "an interrupted train exited $rc, expected 130: $(tail -3 "$1")"
+}
+"$cpsdrive" train --config "$work/small.toml" --steps 3000000 --eval-every 0 --out "$work/long" \
   > /dev/null 2> "$work/long.err" &
-pid=$!
-tries=0
-until grep -q '^train: [0-9]*/150000 steps' "$work/long.err"; do
-  tries=$((tries + 1))
-  [ "$tries" -lt 600 ] || fail "no progress line within 60 s"
-  sleep 0.1
-done
-kill -INT "$pid"
-rc=0
-wait "$pid" || rc=$?
-[ "$rc" -eq 130 ] || fail "an interrupted train exited $rc, expected 130: $(tail -3 "$work/long.err")"
+interrupt_after_progress "$work/long.err" $!
 grep -q 'interrupted at [0-9]* steps; resume with --resume' "$work/long.err" || fail "no resume hint on stderr"
 [ -s "$work/long/checkpoint.bin" ] || fail "no checkpoint after SIGINT"
 [ -e "$work/long/weights.img" ] && fail "an interrupted run wrote final outputs"
-"$cpsdrive" train --config "$work/small.toml" --steps 150000 --eval-every 50000 \
-  --resume "$work/long/checkpoint.bin" --out "$work/long" --quiet > /dev/null
-for f in weights.img last.img backend.state episodes.csv validation.csv; do
-  same "$work/whole/$f" "$work/long/$f" "run resumed after SIGINT"
-done
+first=$(sed -n 's/.*interrupted at \([0-9]*\) steps.*/\1/p' "$work/long.err")
+cp "$work/long/checkpoint.bin" "$work/first.bin"
+"$cpsdrive" train --config "$work/small.toml" --steps 3000000 --eval-every 0 --resume "$work/first.bin" \
+  --out "$work/long" > /dev/null 2> "$work/long2.err" &
+interrupt_after_progress "$work/long2.err" $!
+grep -q "resumed from .*first.bin at $first steps" "$work/long2.err" || fail "not resumed at $first: $(head -2 "$work/long2.err")"
+second=$(sed -n 's/.*interrupted at \([0-9]*\) steps.*/\1/p' "$work/long2.err")
+[ "$second" -gt "$first" ] || fail "the resumed run did not go on ($first, then $second)"
+
 # A resume with another total or another traffic is another run: refused, naming the setting.
-if "$cpsdrive" train --config "$work/small.toml" --resume "$work/long/checkpoint.bin" \
+if "$cpsdrive" train --config "$work/small.toml" --eval-every 0 --resume "$work/long/checkpoint.bin" \
      --out "$work/x" --quiet 2> "$work/err"; then
   fail "a resume with other settings was accepted"
 fi
-grep -q "total_timesteps=150000" "$work/err" || fail "the refused resume did not name the setting: $(cat "$work/err")"
-if "$cpsdrive" train --config "$work/small.toml" --steps 150000 --eval-every 50000 --traffic 2 \
+grep -q "total_timesteps=3000000" "$work/err" || fail "the refused resume did not name the setting: $(cat "$work/err")"
+if "$cpsdrive" train --config "$work/small.toml" --steps 3000000 --eval-every 0 --traffic 2 \
      --resume "$work/long/checkpoint.bin" --out "$work/x" --quiet 2> "$work/err"; then
   fail "a resume with another traffic was accepted"
 fi

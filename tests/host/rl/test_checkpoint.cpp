@@ -109,24 +109,24 @@ TEST_CASE("the stop flag halts the run at a step boundary and run() goes on from
 TEST_CASE("a resumed run with demonstrations on the fixed-point back end ends bit-identical",
           "[rl][checkpoint][demos]") {
   sim::env_config env_cfg{};
-  env_cfg.world.max_episode_steps = 150;
+  env_cfg.world.max_episode_steps = 80;
   record_options o;
-  o.steps = 300;
+  o.steps = 160;
   const demonstration_set set = record_demonstrations(env_cfg, o);
   network_options net;
   net.backend = backend_kind::fixed_kernel;
   net.seed = 4;
   trainer_config c;
-  c.total_timesteps = 600;
-  c.learning_starts = 100;
+  c.total_timesteps = 300;
+  c.learning_starts = 60;
   c.train_frequency = 4;
-  c.batch_size = 16;
+  c.batch_size = 8;
   c.buffer_size = 500;
   c.tau = 0.01;
   c.target_update_clock = target_clock::gradient_steps;
   c.target_update_interval = 1;
   c.reward_scale = 0.01;
-  c.pretrain_steps = 20;
+  c.pretrain_steps = 10;
   c.demo_fraction = 0.25;
   c.train.learning_rate = 1e-3f;
   c.train.max_grad_norm = 0.0f;
@@ -170,7 +170,7 @@ TEST_CASE("a resumed run with demonstrations on the fixed-point back end ends bi
   };
   const std::string straight = run(0, false);
   CHECK(run(0, false) == straight);
-  CHECK(run(301, false) == straight);  // mid-episode for both envs (150-step episodes, 2 envs)
+  CHECK(run(171, false) == straight);  // mid-episode for both envs (80-step episodes, 2 envs: 85 each)
   CHECK(run(1, false) == straight);    // after pre-training, before any env step
   CHECK(run(0, true) == straight);     // before anything
 }
