@@ -97,8 +97,9 @@ class byte_reader {
     const auto len = get<std::uint64_t>(field);
     if (len > max_n)
       fail(std::string(field) + " has " + std::to_string(len) + " values, at most " + std::to_string(max_n));
+    // The bytes must be there before anything is allocated: a corrupt length may not cost gigabytes.
+    if (len > (data_.size() - pos_) / sizeof(T)) fail("truncated while reading " + std::string(field));
     std::vector<T> v(static_cast<std::size_t>(len));
-    need(v.size() * sizeof(T), field);
     if (!v.empty()) std::memcpy(v.data(), data_.data() + pos_, v.size() * sizeof(T));
     pos_ += v.size() * sizeof(T);
     return v;
