@@ -44,3 +44,8 @@ add_executable(fuzz_make_seeds make_seeds.cpp)
 target_link_libraries(fuzz_make_seeds PRIVATE cpsdrive_sim_track cpsdrive_fw_messages cpsdrive_hls
   cpsdrive_host_rl_platoon cpsdrive_host_rl_fixed)
 cpsdrive_warnings(fuzz_make_seeds)
+
+# The committed seed corpus is what fuzz_make_seeds writes now (a format change regenerates it).
+cpsdrive_add_program_test(seeds_are_current LABEL fuzz
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/seeds_are_current.sh $<TARGET_FILE:fuzz_make_seeds>
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
