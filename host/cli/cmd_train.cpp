@@ -192,42 +192,34 @@ struct run_logs {
 
   std::string save() const {
     rl::byte_writer w("trainlog", 2);
-    const auto text = [&w](const std::string& t) { w.put_array(t.data(), t.size()); };
-    text(settings);
-    text(episodes_csv.str());
-    text(progress_csv.str());
-    text(validation_csv.str());
+    w.put_text(settings);
+    w.put_text(episodes_csv.str());
+    w.put_text(progress_csv.str());
+    w.put_text(validation_csv.str());
     w.put(episode);
     w.put(static_cast<std::uint64_t>(candidates.size()));
     for (const candidate& k : candidates) {
       w.put(k.score.collision_rate);
       w.put(k.score.behaviour_similarity);
       w.put(k.env_steps);
-      text(k.metrics);
+      w.put_text(k.metrics);
       w.put_array(k.image.data(), k.image.size());
     }
     return w.finish();
   }
   void restore(const std::string& bytes, const std::string& checkpoint) {
+    constexpr std::size_t max_log_bytes = std::size_t{1} << 36;
     rl::byte_reader r(bytes, "trainlog", 2, "checkpoint '" + checkpoint + "' (the command's logs)");
-    const auto text = [&r](std::string_view field) {
-      const std::vector<char> v = r.get_vector<char>(std::size_t{1} << 36, field);
-      return std::string(v.begin(), v.end());
-    };
-    const std::string saved = text("settings");
+    const std::string saved = r.get_text("settings", max_log_bytes);
     if (saved != settings) {
-      std::istringstream a(saved), b(settings);
-      std::string la, lb;
-      while (std::getline(a, la) && std::getline(b, lb) && la == lb) {
-      }
-      throw usage_error("--resume '" + checkpoint + "': written with other settings: the checkpoint has '" +
-                        la + "', this run '" + lb + "'");
+      throw usage_error("--resume '" + checkpoint +
+                        "': written with other settings: " + rl::first_setting_difference(saved, settings));
     }
-    episodes_csv.str(text("episodes.csv"));
+    episodes_csv.str(r.get_text("episodes.csv", max_log_bytes));
     episodes_csv.seekp(0, std::ios::end);
-    progress_csv.str(text("progress.csv"));
+    progress_csv.str(r.get_text("progress.csv", max_log_bytes));
     progress_csv.seekp(0, std::ios::end);
-    validation_csv.str(text("validation.csv"));
+    validation_csv.str(r.get_text("validation.csv", max_log_bytes));
     validation_csv.seekp(0, std::ios::end);
     episode = r.get<std::uint64_t>("episode count");
     const auto n = r.get<std::uint64_t>("candidate count");
@@ -238,7 +230,7 @@ struct run_logs {
       k.score.collision_rate = r.get<double>("candidate collision rate");
       k.score.behaviour_similarity = r.get<double>("candidate behaviour similarity");
       k.env_steps = r.get<std::uint64_t>("candidate step");
-      k.metrics = text("candidate metrics");
+      k.metrics = r.get_text("candidate metrics", max_log_bytes);
       k.image = r.get_vector<std::int32_t>(std::size_t{1} << 24, "candidate weights");
       candidates.push_back(std::move(k));
     }

@@ -301,32 +301,12 @@ namespace {
 constexpr const char* checkpoint_tag = "dqnckpt";
 constexpr std::uint32_t checkpoint_version = 1;
 
-void put_text(byte_writer& w, std::string_view text) {
-  w.put_array(text.data(), text.size());
-}
-
-std::string get_text(byte_reader& r, std::string_view field) {
-  const std::vector<char> v = r.get_vector<char>(std::size_t{1} << 40, field);
-  return {v.begin(), v.end()};
-}
-
-// "lr=0.0001 (checkpoint) against lr=0.0005 (this run)": the first line of describe() that differs.
-std::string first_difference(const std::string& saved, const std::string& mine) {
-  std::istringstream a(saved), b(mine);
-  std::string la, lb;
-  for (;;) {
-    const bool ga = static_cast<bool>(std::getline(a, la)), gb = static_cast<bool>(std::getline(b, lb));
-    if (!ga && !gb) return "the configuration differs";
-    if (la != lb || ga != gb)
-      return "the checkpoint has " + (ga ? la : "nothing") + ", this run " + (gb ? lb : "nothing");
-  }
-}
 }  // namespace
 
 std::string dqn_trainer::save_checkpoint(std::string_view user_data) const {
   const loop& l = *loop_;
   byte_writer w(checkpoint_tag, checkpoint_version);
-  put_text(w, l.c.describe());
+  w.put_text(l.c.describe());
   w.put(l.c.demonstrations ? l.c.demonstrations->content_hash() : std::uint64_t{0});
   w.put(l.c.demonstrations ? l.c.demonstrations->sampling_state() : std::uint64_t{0});
   w.put(l.p.pretrain_steps);
@@ -343,20 +323,20 @@ std::string dqn_trainer::save_checkpoint(std::string_view user_data) const {
   w.put_array(l.episode_return.data(), l.episode_return.size());
   const std::vector<double> recent(l.recent.begin(), l.recent.end());
   w.put_array(recent.data(), recent.size());
-  put_text(w, l.buffer.save_state());
-  put_text(w, l.assembler.save_state());
-  put_text(w, l.backend.serialize());
-  put_text(w, l.env.save_state());
-  put_text(w, user_data);
+  w.put_text(l.buffer.save_state());
+  w.put_text(l.assembler.save_state());
+  w.put_text(l.backend.serialize());
+  w.put_text(l.env.save_state());
+  w.put_text(user_data);
   return w.finish();
 }
 
 std::string dqn_trainer::restore_checkpoint(std::string_view bytes) {
   loop& l = *loop_;
   byte_reader r(bytes, checkpoint_tag, checkpoint_version, "trainer checkpoint");
-  const std::string saved = get_text(r, "configuration");
+  const std::string saved = r.get_text("configuration");
   const std::string mine = l.c.describe();
-  r.expect(saved == mine, "written by another configuration: " + first_difference(saved, mine));
+  r.expect(saved == mine, "written by another configuration: " + first_setting_difference(saved, mine));
   const auto demo_hash = r.get<std::uint64_t>("demonstrations fingerprint");
   r.expect(demo_hash == (l.c.demonstrations ? l.c.demonstrations->content_hash() : 0),
            "written with other demonstrations");
@@ -384,11 +364,11 @@ std::string dqn_trainer::restore_checkpoint(std::string_view bytes) {
   std::vector<double> episode_return(l.n_envs);
   r.get_array(episode_return.data(), episode_return.size(), "episode returns");
   const std::vector<double> recent = r.get_vector<double>(100, "recent returns");
-  const std::string buffer_state = get_text(r, "replay buffer");
-  const std::string assembler_state = get_text(r, "n-step queues");
-  const std::string backend_state = get_text(r, "back end");
-  const std::string env_state = get_text(r, "envs");
-  std::string user = get_text(r, "user data");
+  const std::string buffer_state = r.get_text("replay buffer");
+  const std::string assembler_state = r.get_text("n-step queues");
+  const std::string backend_state = r.get_text("back end");
+  const std::string env_state = r.get_text("envs");
+  std::string user = r.get_text("user data");
   r.finish();
   // All or nothing: the buffer and the queues are restored into copies; the back end and the env
   // (each unchanged when it refuses) are rolled back if a later part is refused.

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -43,6 +44,8 @@ class byte_writer {
     put(static_cast<std::uint64_t>(n));
     out_.append(reinterpret_cast<const char*>(p), n * sizeof(T));
   }
+  // A text or a nested blob, as its length and bytes (byte_reader::get_text reads it back).
+  void put_text(std::string_view text) { put_array(text.data(), text.size()); }
   // The blob with its checksum appended.
   std::string finish() {
     put(fnv1a64(out_));
@@ -104,6 +107,11 @@ class byte_reader {
     pos_ += v.size() * sizeof(T);
     return v;
   }
+  // A text written by put_text, of at most max_bytes.
+  std::string get_text(std::string_view field, std::size_t max_bytes = std::size_t{1} << 40) {
+    const std::vector<char> v = get_vector<char>(max_bytes, field);
+    return {v.begin(), v.end()};
+  }
   void expect(bool ok, const std::string& problem) const {
     if (!ok) fail(problem);
   }
@@ -123,5 +131,20 @@ class byte_reader {
   std::size_t pos_ = 0;
   std::string what_;
 };
+
+// For a checkpoint refused because it was written with other settings: "the checkpoint has 'X', this
+// run 'Y'" for the first line where the two settings texts differ ('nothing' past the end of one).
+inline std::string first_setting_difference(const std::string& saved, const std::string& mine) {
+  std::istringstream a(saved), b(mine);
+  std::string la, lb;
+  for (;;) {
+    const bool ga = static_cast<bool>(std::getline(a, la)), gb = static_cast<bool>(std::getline(b, lb));
+    if (!ga && !gb) return "the settings differ";
+    if (la != lb || ga != gb) {
+      return "the checkpoint has " + (ga ? "'" + la + "'" : std::string("nothing")) + ", this run " +
+             (gb ? "'" + lb + "'" : std::string("nothing"));
+    }
+  }
+}
 
 }  // namespace cpsdrive::host::rl
