@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "cpsdrive/host/rl/kernel_networks.hpp"
 
