@@ -1,0 +1,1 @@
+# firmware/board/accel: (being written)

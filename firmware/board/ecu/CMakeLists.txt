@@ -1,0 +1,1 @@
+# firmware/board/ecu: (being written)

@@ -1,0 +1,1 @@
+# firmware/board/gpio: (being written)

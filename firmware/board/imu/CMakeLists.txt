@@ -1,0 +1,1 @@
+# firmware/board/imu: (being written)

@@ -1,0 +1,1 @@
+# firmware/board/intc: (being written)

@@ -1,0 +1,1 @@
+# firmware/board/qei: (being written)

@@ -1,0 +1,1 @@
+# firmware/board/rv32: (being written)

@@ -1,0 +1,1 @@
+# firmware/board/sja1000: (being written)

@@ -1,0 +1,1 @@
+# firmware/board/timer: (being written)

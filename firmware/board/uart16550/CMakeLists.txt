@@ -1,0 +1,1 @@
+# firmware/board/uart16550: (being written)

@@ -1,0 +1,1 @@
+# firmware/board/wdt: (being written)

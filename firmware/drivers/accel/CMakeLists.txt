@@ -1,0 +1,1 @@
+# firmware/drivers/accel: (being written)

@@ -1,0 +1,1 @@
+# firmware/drivers/gpio: (being written)

@@ -1,0 +1,1 @@
+# firmware/drivers/imu: (being written)

@@ -1,0 +1,1 @@
+# firmware/drivers/intc: (being written)

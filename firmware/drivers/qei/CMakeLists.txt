@@ -1,0 +1,1 @@
+# firmware/drivers/qei: (being written)

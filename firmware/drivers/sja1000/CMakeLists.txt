@@ -1,0 +1,1 @@
+# firmware/drivers/sja1000: (being written)

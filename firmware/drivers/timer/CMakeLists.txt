@@ -1,0 +1,1 @@
+# firmware/drivers/timer: (being written)

@@ -1,0 +1,1 @@
+# firmware/drivers/uart16550: (being written)

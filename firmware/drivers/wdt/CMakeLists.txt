@@ -1,0 +1,1 @@
+# firmware/drivers/wdt: (being written)

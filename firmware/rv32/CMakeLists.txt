@@ -1,0 +1,1 @@
+# firmware/rv32: (being written)

@@ -1,0 +1,1 @@
+# tests/firmware/app: (being written)

@@ -1,0 +1,1 @@
+# tests/firmware/gpio: (being written)

@@ -1,0 +1,1 @@
+# tests/firmware/imu: (being written)

@@ -1,0 +1,1 @@
+# tests/firmware/sja1000: (being written)

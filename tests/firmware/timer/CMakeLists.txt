@@ -1,0 +1,1 @@
+# tests/firmware/timer: (being written)

@@ -1,0 +1,1 @@
+# tests/firmware/uart16550: (being written)

@@ -1,0 +1,1 @@
+# tests/firmware/wdt: (being written)
