@@ -18,12 +18,13 @@ function(cpsdrive_fw_freestanding target)
   target_compile_options(${target} PRIVATE -ffreestanding -fno-exceptions -fno-rtti -nostdinc++)
 endfunction()
 
-# cpsdrive_fw_part(<name> SOURCES <files...> [INCLUDE_DIR <dir>] [DEPENDS <parts or targets...>])
+# cpsdrive_fw_part(<name> SOURCES <files...> [INCLUDE_DIR <dir>] [EXTRA_INCLUDES <dirs...>]
+#                  [DEPENDS <parts or targets...>])
 # One portable part of the firmware: builds the hosted library cpsdrive_fw_<name> (freestanding
 # flags, linked to the hal) and records its absolute sources and include folder in the global
 # properties CPSDRIVE_FW_PART_<name>_SOURCES / _INCLUDES, from which rv32/ compiles the same code.
 function(cpsdrive_fw_part name)
-  cmake_parse_arguments(ARG "" "INCLUDE_DIR" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "INCLUDE_DIR" "SOURCES;DEPENDS;EXTRA_INCLUDES" ${ARGN})
   if(NOT ARG_INCLUDE_DIR)
     set(ARG_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
   endif()
@@ -33,11 +34,11 @@ function(cpsdrive_fw_part name)
     list(APPEND abs_sources ${a})
   endforeach()
   add_library(cpsdrive_fw_${name} STATIC ${abs_sources})
-  target_include_directories(cpsdrive_fw_${name} PUBLIC ${ARG_INCLUDE_DIR})
+  target_include_directories(cpsdrive_fw_${name} PUBLIC ${ARG_INCLUDE_DIR} ${ARG_EXTRA_INCLUDES})
   target_link_libraries(cpsdrive_fw_${name} PUBLIC cpsdrive_fw_hal ${ARG_DEPENDS})
   cpsdrive_fw_freestanding(cpsdrive_fw_${name})
   set_property(GLOBAL PROPERTY CPSDRIVE_FW_PART_${name}_SOURCES ${abs_sources})
-  set_property(GLOBAL PROPERTY CPSDRIVE_FW_PART_${name}_INCLUDES ${ARG_INCLUDE_DIR})
+  set_property(GLOBAL PROPERTY CPSDRIVE_FW_PART_${name}_INCLUDES ${ARG_INCLUDE_DIR} ${ARG_EXTRA_INCLUDES})
 endfunction()
 
 include(CpsdriveCanCodegen)
