@@ -397,7 +397,7 @@ TEST_CASE("heartbeats status and fault codes round trip", "[codec]") {
   CHECK(fc2.active_faults == ((1u << 5) | (1u << 10)));
   CHECK(fc2.last_fault == fault_code::can_bus_off);
   CHECK(fc2.fault_count == 2);
-  fc.last_fault = static_cast<fault_code>(12);
+  fc.last_fault = static_cast<fault_code>(13);
   CHECK(encode_fault_codes(fc, &f) == codec_status::out_of_range);
 }
 
