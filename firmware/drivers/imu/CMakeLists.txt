@@ -1,1 +1,3 @@
-# firmware/drivers/imu: (being written)
+# firmware/drivers/imu: the IMU driver (portable part imu; the rv32 images compile the same source).
+# imu_regs.h also names the registers for the board's model.
+cpsdrive_fw_part(imu SOURCES imu.cpp)

@@ -84,6 +84,7 @@ void board_bus::reset_all() {
 }
 
 void board_bus::refresh_next_event() {
+  if (settle_) settle_();
   next_event_ = never;
   for (const window& w : windows_) next_event_ = std::min(next_event_, w.p->next_event());
 }

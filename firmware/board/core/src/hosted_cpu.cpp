@@ -82,8 +82,13 @@ void hosted_cpu::wait_for_interrupt() {
 }
 
 void hosted_cpu::spend(cycles n) {
-  bus_.advance_to(bus_.now() + n);
-  take_pending_interrupt();
+  // Event by event, so an interrupt that falls due on the way is taken when it does, as it would be
+  // between the instructions this time stands for.
+  const cycles until = bus_.now() + n;
+  while (bus_.now() < until) {
+    bus_.advance_to(std::max(std::min(bus_.next_event(), until), bus_.now() + 1));
+    take_pending_interrupt();
+  }
 }
 
 void hosted_cpu::take_pending_interrupt() {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,13 @@ class board_bus {
   void advance_to(cycles t);
   // The earliest next_event() of the mapped models (recomputed after every access and advance).
   cycles next_event() const noexcept { return next_event_; }
+  // Runs after every access, advance, reset and refresh, once the models have settled: where a
+  // model that combines other models' outputs (the interrupt controller sampling its level inputs)
+  // brings its own outputs up to date, so a processor never sees a stale interrupt line.
+  void set_settle_hook(std::function<void()> hook) { settle_ = std::move(hook); }
+  // Recomputes next_event() after a model changed from the host side (a wheel speed set, a frame
+  // delivered) rather than through a bus access.
+  void refresh() { refresh_next_event(); }
   // Resets every model (board reset) without moving time.
   void reset_all();
 
@@ -54,6 +62,7 @@ class board_bus {
   std::vector<bus_error> errors_;
   cycles now_ = 0;
   cycles next_event_ = never;
+  std::function<void()> settle_;
 };
 
 }  // namespace cpsdrive::board
