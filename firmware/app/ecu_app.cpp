@@ -9,7 +9,7 @@
 namespace cpsdrive::fw {
 namespace {
 
-ecu_app g_app;
+constinit ecu_app g_app{};
 
 uint32_t now_cycles() {
   return timer_now_cycles(&g_app.tm);
