@@ -21,6 +21,7 @@ packages=(
   python3-can                         # python-can: independent SocketCAN peer (Debian /usr/bin/python3)
   python3-canmatrix                   # DBC reader: generates the firmware CAN codec at build time, checks it
   gcc-riscv64-unknown-elf             # bare-metal rv32 compiler: the raw CAN path must build without soft-float
+  qemu-system-misc                    # qemu-system-riscv32: runs the rv32 images (the QEMU check of the UART driver)
   clang                               # clang++ with libFuzzer: the fuzz stage (scripts/fuzz.sh, docs/fuzzing.md)
   libclang-rt-14-dev                  # clang's runtimes: libFuzzer, ASan and UBSan for the fuzz targets
   python3-matplotlib                  # the paper's figures and the learning curves (scripts/plot-figures.py)
