@@ -111,7 +111,11 @@ TEST_CASE("rv32 ecu image answers control steps as the hosted build does", "[fir
 
 struct step_figures {
   std::uint64_t step_instructions, step_cycles, per_period_instructions, awake_cycles, span_cycles;
+  std::uint32_t stack_bytes;  // the deepest the stack went (a fill pattern never overwritten)
 };
+
+constexpr std::uint32_t stack_size = 2048;  // board.ld's reservation at the top of RAM
+constexpr std::uint8_t stack_fill = 0xA5;
 
 // Boots the image, warms up with 20 steps, then counts step 21 from the arrival of its fifth SENSOR
 // frame until the core sleeps again (the receive interrupt, the main loop's pass with the whole control
@@ -121,6 +125,9 @@ step_figures measure(rv32_timing timing) {
   wire w;
   board.can().attach_wire(&w);
   rv32_ecu ecu(board, elf, timing);
+  // Paint the stack (the startup code initialises .data and .bss, never the stack).
+  const std::vector<std::uint8_t> paint(stack_size, stack_fill);
+  board.ram().load(fw::board::ram_size - stack_size, paint);
   auto send_step = [&](std::uint32_t n) {
     ecu.run_until(cycles{n} * 20 * ms);
     for (const fw::can_frame& f : fw::test::sensor_frames(scene_of(n), n)) {
@@ -162,6 +169,10 @@ step_figures measure(rv32_timing timing) {
   f.span_cycles = board.bus().now() - s0;
   f.awake_cycles = f.span_cycles - (ecu.core().stats().sleep_cycles - sleep0);
   f.per_period_instructions = (ecu.core().instret() - j0) / 50;
+  const auto ram = board.ram().contents();
+  std::uint32_t untouched = 0;
+  while (untouched < stack_size && ram[fw::board::ram_size - stack_size + untouched] == stack_fill) ++untouched;
+  f.stack_bytes = stack_size - untouched;
   return f;
 }
 
@@ -175,6 +186,7 @@ void print(const char* title, const step_figures& f) {
   std::printf(
       "  per 20 ms period (5 receive interrupts, 20 ticks, the step, periodic frames): %llu instructions\n",
       static_cast<unsigned long long>(f.per_period_instructions));
+  std::printf("  deepest stack: %u of %u bytes\n", f.stack_bytes, stack_size);
   std::printf("  awake: %.3f %% of the control period (%.1f us of 20 ms)\n",
               100.0 * static_cast<double>(f.awake_cycles) / static_cast<double>(f.span_cycles),
               static_cast<double>(f.awake_cycles) / 50.0 / 100.0);
@@ -202,6 +214,8 @@ TEST_CASE("rv32 ecu control step in instructions and the share of the control pe
   CHECK(ideal.step_instructions > 1000);
   CHECK(ideal.step_instructions < 20000);
   CHECK(ideal.step_cycles >= accel_latency);
+  CHECK(ideal.stack_bytes > 64);                // the pattern is really overwritten where the stack is used
+  CHECK(ideal.stack_bytes < stack_size * 3 / 4);  // a quarter of the reservation to spare
   CHECK(static_cast<double>(slow.awake_cycles) / static_cast<double>(slow.span_cycles) < 0.05);
 }
 
