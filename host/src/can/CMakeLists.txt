@@ -15,3 +15,10 @@ target_include_directories(cpsdrive_host_can_bench PUBLIC ${cpsdrive_host_includ
 target_link_libraries(cpsdrive_host_can_bench PUBLIC cpsdrive_host_can cpsdrive_fw_messages cpsdrive_fw_e2e
   Boost::headers Threads::Threads)
 cpsdrive_warnings(cpsdrive_host_can_bench)
+
+# The bridge between the emulated board's CAN controller and a host bus (in-process or SocketCAN): its
+# own library, so the CLI's tools do not pull in board code.
+add_library(cpsdrive_host_can_board STATIC board_can_bridge.cpp)
+target_include_directories(cpsdrive_host_can_board PUBLIC ${cpsdrive_host_include})
+target_link_libraries(cpsdrive_host_can_board PUBLIC cpsdrive_host_can cpsdrive_board_sja1000)
+cpsdrive_warnings(cpsdrive_host_can_board)

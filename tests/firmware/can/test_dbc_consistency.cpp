@@ -157,7 +157,8 @@ TEST_CASE("the DBC value tables name the codec enums", "[dbc]") {
   }
   CHECK(status->find_signal("ecu_state")->values.at(static_cast<int>(ecu_state::fail_safe)) == "FAIL_SAFE");
   const auto& faults = dbc.find_message(msg_id_fault_codes)->find_signal("last_fault")->values;
-  CHECK(faults.size() == 12);
+  CHECK(faults.size() == 13);
+  CHECK(faults.at(static_cast<int>(fault_code::network_invalid)) == "NETWORK_INVALID");
   CHECK(faults.at(static_cast<int>(fault_code::sensor_step_mismatch)) == "SENSOR_STEP_MISMATCH");
   CHECK(faults.at(static_cast<int>(fault_code::sensor_decode_range)) == "SENSOR_DECODE_RANGE");
 }
