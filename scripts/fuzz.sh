@@ -9,7 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-15}"
 case "$seconds" in ''|*[!0-9]*) echo "fuzz: SECONDS_PER_TARGET must be a whole number" >&2; exit 2;; esac
-targets=(fuzz_scr_init fuzz_scr_controls fuzz_candump_line fuzz_track_text fuzz_can_rx fuzz_weight_image fuzz_rl_states)
+targets=(fuzz_scr_init fuzz_scr_controls fuzz_candump_line fuzz_track_text fuzz_can_rx fuzz_weight_image fuzz_rl_states
+         fuzz_ecu_frames fuzz_telemetry fuzz_elf_image)
 build=build/fuzz
 
 echo "=== fuzz: build (clang, libFuzzer + ASan + UBSan) in $build"

@@ -38,11 +38,15 @@ cpsdrive_add_fuzz_target(fuzz_track_text LIBS cpsdrive_sim_track)
 cpsdrive_add_fuzz_target(fuzz_can_rx LIBS cpsdrive_fw_messages)
 cpsdrive_add_fuzz_target(fuzz_weight_image LIBS cpsdrive_hls)
 cpsdrive_add_fuzz_target(fuzz_rl_states LIBS cpsdrive_host_rl_platoon cpsdrive_host_rl_fixed)
+cpsdrive_add_fuzz_target(fuzz_ecu_frames LIBS cpsdrive_fw_app_core cpsdrive_fw_messages)
+cpsdrive_add_fuzz_target(fuzz_telemetry LIBS cpsdrive_fw_app_core)
+cpsdrive_add_fuzz_target(fuzz_elf_image LIBS cpsdrive_board_rv32)
 
-# The generator of the seed files that come from project code (tracks, CAN frames, weight image).
+# The generator of the seed files that come from project code (tracks, CAN frames, weight image, the
+# ECU's step sequences, telemetry records, a minimal rv32 ELF).
 add_executable(fuzz_make_seeds make_seeds.cpp)
 target_link_libraries(fuzz_make_seeds PRIVATE cpsdrive_sim_track cpsdrive_fw_messages cpsdrive_hls
-  cpsdrive_host_rl_platoon cpsdrive_host_rl_fixed)
+  cpsdrive_host_rl_platoon cpsdrive_host_rl_fixed cpsdrive_fw_app_core)
 cpsdrive_warnings(fuzz_make_seeds)
 
 # The committed seed corpus is what fuzz_make_seeds writes now (a format change regenerates it).

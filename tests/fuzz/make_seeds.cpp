@@ -4,12 +4,15 @@
 // Usage: fuzz_make_seeds <corpus folder>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "cpsdrive/fw/can_db.h"
+#include "cpsdrive/fw/app/telemetry.h"
+#include "cpsdrive/fw/board_map.h"
 #include "cpsdrive/fw/can_messages.h"
 #include "cpsdrive/hls/ddqn_top.hpp"
 #include "cpsdrive/hls/weight_image.hpp"
@@ -37,6 +40,78 @@ void put_frame(std::vector<std::uint8_t>& out, const fw::can_frame& f) {
   out.push_back(static_cast<std::uint8_t>(f.id >> 8));
   out.push_back(f.dlc);
   for (std::uint8_t b : f.data) out.push_back(b);
+}
+void put_le(std::vector<std::uint8_t>& out, std::uint32_t v, int bytes) {
+  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+}
+
+// The ECU's inputs: ten control steps of SENSOR frames as fuzz_ecu_frames reads them, telemetry
+// records as the UART carries them, and the smallest rv32 executable the ELF loader accepts.
+void ecu_seeds(const fs::path& root) {
+  for (std::uint8_t flags : {std::uint8_t{1}, std::uint8_t{3}}) {
+    std::vector<std::uint8_t> seq{flags};
+    for (std::uint8_t k = 1; k <= 10; ++k) {
+      const auto counter = static_cast<std::uint8_t>(k % 15);
+      fw::sensor_ego ego{counter, fw::sensor_ego_gear::gear_5, 30.0F, 0.0F, 0.05F, 0.01F};
+      fw::sensor_gap gap{counter, false, 40.0F - k, -1.0F};
+      fw::sensor_beams_a a{counter, 60.0F, 50.0F, 40.0F, 80.0F};
+      fw::sensor_beams_b b{counter, 120.0F, 80.0F, 40.0F, 50.0F, 60.0F};
+      fw::sensor_encoder_imu e{counter, static_cast<std::uint16_t>(100 * k), 0.01F, 0.2F, 0.0F};
+      fw::can_frame f[5]{};
+      const bool ok = fw::encode_sensor_ego(ego, &f[0]) == fw::codec_status::ok &&
+                      fw::encode_sensor_gap(gap, &f[1]) == fw::codec_status::ok &&
+                      fw::encode_sensor_beams_a(a, &f[2]) == fw::codec_status::ok &&
+                      fw::encode_sensor_beams_b(b, &f[3]) == fw::codec_status::ok &&
+                      fw::encode_sensor_encoder_imu(e, &f[4]) == fw::codec_status::ok;
+      if (!ok) {
+        std::fprintf(stderr, "fuzz_make_seeds: cannot encode the ECU's sensor frames\n");
+        std::exit(1);
+      }
+      for (int i = 0; i < 5; ++i) {
+        seq.push_back(i == 0 ? 20 : 0);  // milliseconds before the frame
+        put_frame(seq, f[i]);
+      }
+    }
+    write(root / "fuzz_ecu_frames" / (flags == 1 ? "steps.bin" : "steps_with_timeouts.bin"), seq);
+  }
+
+  std::vector<std::uint8_t> uart{0x41, 0x00};  // a stray byte and a delimiter first
+  for (std::uint32_t n = 0; n < 3; ++n) {
+    fw::telemetry_record r{2, 5, 0, 100 * n, 2000 * n, static_cast<std::int32_t>(1948 * n), -3, 1200, -120,
+                           static_cast<std::uint16_t>(n), 0};
+    std::uint8_t frame[fw::telemetry_frame_max];
+    const std::size_t len = fw::telemetry_encode(&r, frame, sizeof frame);
+    uart.insert(uart.end(), frame, frame + len);
+  }
+  write(root / "fuzz_telemetry" / "records.bin", uart);
+
+  // ELF32, little-endian, RISC-V executable: one PT_LOAD of 8 bytes (nop; ebreak) at the ROM's base,
+  // with 8 more bytes of memory size than file size.
+  std::vector<std::uint8_t> elf{0x7F, 'E', 'L', 'F', 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  put_le(elf, 2, 2);           // e_type EXEC
+  put_le(elf, 243, 2);         // e_machine RISC-V
+  put_le(elf, 1, 4);           // e_version
+  put_le(elf, fw::board::rom_base, 4);  // e_entry
+  put_le(elf, 52, 4);          // e_phoff
+  put_le(elf, 0, 4);           // e_shoff
+  put_le(elf, 0, 4);           // e_flags
+  put_le(elf, 52, 2);          // e_ehsize
+  put_le(elf, 32, 2);          // e_phentsize
+  put_le(elf, 1, 2);           // e_phnum
+  put_le(elf, 40, 2);          // e_shentsize
+  put_le(elf, 0, 2);           // e_shnum
+  put_le(elf, 0, 2);           // e_shstrndx
+  put_le(elf, 1, 4);           // p_type LOAD
+  put_le(elf, 84, 4);          // p_offset
+  put_le(elf, fw::board::rom_base, 4);  // p_vaddr
+  put_le(elf, fw::board::rom_base, 4);  // p_paddr
+  put_le(elf, 8, 4);           // p_filesz
+  put_le(elf, 16, 4);          // p_memsz
+  put_le(elf, 5, 4);           // p_flags R+X
+  put_le(elf, 4, 4);           // p_align
+  put_le(elf, 0x00000013u, 4);  // nop
+  put_le(elf, 0x00100073u, 4);  // ebreak
+  write(root / "fuzz_elf_image" / "minimal.elf", elf);
 }
 }  // namespace
 
@@ -133,6 +208,7 @@ int main(int argc, char** argv) {
   rl::dqn_trainer trainer(trainer_net, trainer_env, fuzz_trainer_config());
   trainer.run(300);
   state_seed(7, trainer.save_checkpoint("user"), "trainer_checkpoint");
+  ecu_seeds(root);
   std::printf("fuzz_make_seeds: wrote seeds under %s\n", root.string().c_str());
   return 0;
 }
