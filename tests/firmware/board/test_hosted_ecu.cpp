@@ -5,11 +5,8 @@
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
-#include "../app/sensor_script.hpp"
 #include "cpsdrive/board/ecu_board.hpp"
 #include "cpsdrive/board/hosted_ecu.hpp"
 #include "cpsdrive/fw/app/observation.h"
@@ -17,62 +14,24 @@
 #include "cpsdrive/fw/board_map.h"
 #include "cpsdrive/hls/ddqn_execute.hpp"
 #include "cpsdrive/hls/ddqn_top.hpp"
+#include "ecu_test_rig.hpp"
 
 using namespace cpsdrive::board;
 namespace fw = cpsdrive::fw;
 namespace hls = cpsdrive::hls;
 
+using namespace cpsdrive::board::test;
+
 namespace {
-
-constexpr cycles ms = fw::board::cpu_hz / 1000;
-
-std::vector<std::uint8_t> weights(const char* name) {
-  std::ifstream in(std::string(CPSDRIVE_SOURCE_DIR "/host/weights/") + name, std::ios::binary);
-  REQUIRE(in.good());
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-// The other end of the CAN bus: records what the ECU transmits.
-struct wire final : can_wire {
-  std::vector<fw::can_frame> frames;
-  void transmit(const fw::can_frame& f, cycles) override { frames.push_back(f); }
-  std::vector<fw::actuation_raw> actuations() const {
-    std::vector<fw::actuation_raw> out;
-    for (const auto& f : frames) {
-      fw::actuation_raw a{};
-      if (f.id == fw::msg_id_actuation && fw::decode_actuation_raw(f, &a) == fw::codec_status::ok)
-        out.push_back(a);
-    }
-    return out;
-  }
-  std::vector<fw::fault_codes_raw> faults() const {
-    std::vector<fw::fault_codes_raw> out;
-    for (const auto& f : frames) {
-      fw::fault_codes_raw c{};
-      if (f.id == fw::msg_id_fault_codes && fw::decode_fault_codes_raw(f, &c) == fw::codec_status::ok)
-        out.push_back(c);
-    }
-    return out;
-  }
-};
 
 struct rig {
   ecu_board board;
   hosted_ecu ecu{board};
   wire bus;
-  explicit rig(std::vector<std::uint8_t> image = weights("default16.img"))
-      : board(ecu_board_options{std::move(image)}) {
+  explicit rig(std::vector<std::uint8_t> image = weights()) : board(ecu_board_options{std::move(image)}) {
     board.can().attach_wire(&bus);
   }
-  // Control step k at k * 20 ms: the five SENSOR frames, one CAN frame time apart.
-  void step(std::uint32_t k, const fw::test::scene& s = {}) {
-    ecu.run_until(cycles{k} * 20 * ms);
-    for (const fw::can_frame& f : fw::test::sensor_frames(s, k)) {
-      board.can().deliver(f);
-      board.bus().refresh();
-      ecu.run_for(300 * fw::board::cpu_hz / 1000000);  // 300 us: a frame at 500 kbit/s takes ~230
-    }
-  }
+  void step(std::uint32_t k, const fw::test::scene& s = {}) { send_step(board, ecu, k, s); }
 };
 
 }  // namespace

@@ -6,45 +6,22 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
-#include "../app/sensor_script.hpp"
 #include "cpsdrive/board/ddqn_accel_model.hpp"
 #include "cpsdrive/board/ecu_board.hpp"
 #include "cpsdrive/board/hosted_ecu.hpp"
 #include "cpsdrive/board/rv32_ecu.hpp"
 #include "cpsdrive/fw/board_map.h"
 #include "cpsdrive/hls/ddqn_status.hpp"
+#include "ecu_test_rig.hpp"
 
 using namespace cpsdrive::board;
 namespace fw = cpsdrive::fw;
 
+using namespace cpsdrive::board::test;
+
 namespace {
-
-constexpr cycles ms = fw::board::cpu_hz / 1000;
-constexpr cycles frame_gap = 300 * fw::board::cpu_hz / 1000000;  // 300 us between the SENSOR frames
-
-std::vector<std::uint8_t> weights() {
-  std::ifstream in(CPSDRIVE_SOURCE_DIR "/host/weights/default16.img", std::ios::binary);
-  REQUIRE(in.good());
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-struct wire final : can_wire {
-  std::vector<fw::can_frame> frames;
-  void transmit(const fw::can_frame& f, cycles) override { frames.push_back(f); }
-  std::vector<fw::actuation_raw> actuations() const {
-    std::vector<fw::actuation_raw> out;
-    for (const auto& f : frames) {
-      fw::actuation_raw a{};
-      if (f.id == fw::msg_id_actuation && fw::decode_actuation_raw(f, &a) == fw::codec_status::ok)
-        out.push_back(a);
-    }
-    return out;
-  }
-};
 
 fw::test::scene scene_of(std::uint32_t k) {
   fw::test::scene s;
@@ -60,14 +37,7 @@ fw::test::scene scene_of(std::uint32_t k) {
 // Runs `steps` control steps on a runner (hosted_ecu or rv32_ecu) and returns the ACTUATION frames.
 template <class Runner>
 std::vector<fw::actuation_raw> drive(ecu_board& board, Runner& ecu, wire& w, std::uint32_t steps) {
-  for (std::uint32_t k = 1; k <= steps; ++k) {
-    ecu.run_until(cycles{k} * 20 * ms);
-    for (const fw::can_frame& f : fw::test::sensor_frames(scene_of(k), k)) {
-      board.can().deliver(f);
-      board.bus().refresh();
-      ecu.run_for(frame_gap);
-    }
-  }
+  for (std::uint32_t k = 1; k <= steps; ++k) send_step(board, ecu, k, scene_of(k));
   ecu.run_for(2 * ms);
   return w.actuations();
 }
@@ -128,16 +98,8 @@ step_figures measure(rv32_timing timing) {
   // Paint the stack (the startup code initialises .data and .bss, never the stack).
   const std::vector<std::uint8_t> paint(stack_size, stack_fill);
   board.ram().load(fw::board::ram_size - stack_size, paint);
-  auto send_step = [&](std::uint32_t n) {
-    ecu.run_until(cycles{n} * 20 * ms);
-    for (const fw::can_frame& f : fw::test::sensor_frames(scene_of(n), n)) {
-      board.can().deliver(f);
-      board.bus().refresh();
-      ecu.run_for(frame_gap);
-    }
-  };
   constexpr std::uint32_t warm = 20;
-  for (std::uint32_t k = 1; k <= warm; ++k) send_step(k);
+  for (std::uint32_t k = 1; k <= warm; ++k) send_step(board, ecu, k, scene_of(k));
   const std::uint32_t k = warm + 1;
   ecu.run_until(cycles{k} * 20 * ms);
   const auto frames = fw::test::sensor_frames(scene_of(k), k);
@@ -164,14 +126,15 @@ step_figures measure(rv32_timing timing) {
   const std::uint64_t j0 = ecu.core().instret();
   const std::uint64_t sleep0 = ecu.core().stats().sleep_cycles;
   const cycles s0 = board.bus().now();
-  for (std::uint32_t n = k + 1; n <= k + 50; ++n) send_step(n);
+  for (std::uint32_t n = k + 1; n <= k + 50; ++n) send_step(board, ecu, n, scene_of(n));
   ecu.run_until(cycles{k + 51} * 20 * ms);
   f.span_cycles = board.bus().now() - s0;
   f.awake_cycles = f.span_cycles - (ecu.core().stats().sleep_cycles - sleep0);
   f.per_period_instructions = (ecu.core().instret() - j0) / 50;
   const auto ram = board.ram().contents();
   std::uint32_t untouched = 0;
-  while (untouched < stack_size && ram[fw::board::ram_size - stack_size + untouched] == stack_fill) ++untouched;
+  while (untouched < stack_size && ram[fw::board::ram_size - stack_size + untouched] == stack_fill)
+    ++untouched;
   f.stack_bytes = stack_size - untouched;
   return f;
 }
@@ -214,7 +177,7 @@ TEST_CASE("rv32 ecu control step in instructions and the share of the control pe
   CHECK(ideal.step_instructions > 1000);
   CHECK(ideal.step_instructions < 20000);
   CHECK(ideal.step_cycles >= accel_latency);
-  CHECK(ideal.stack_bytes > 64);                // the pattern is really overwritten where the stack is used
+  CHECK(ideal.stack_bytes > 64);                  // the pattern is really overwritten where the stack is used
   CHECK(ideal.stack_bytes < stack_size * 3 / 4);  // a quarter of the reservation to spare
   CHECK(static_cast<double>(slow.awake_cycles) / static_cast<double>(slow.span_cycles) < 0.05);
 }

@@ -14,4 +14,4 @@ string(REPLACE ";" "|" imu_sources "${imu_sources}")
 cpsdrive_add_program_test(imu_driver_builds_for_rv32 LABEL firmware
   COMMAND ${CMAKE_COMMAND} -DCXX=${CPSDRIVE_RV32_CXX} -DNM=${CPSDRIVE_RV32_NM}
           "-DINCLUDES=${imu_includes}|${PROJECT_SOURCE_DIR}/firmware/hal/include" "-DSOURCES=${imu_sources}"
-          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/rv32 -P ${PROJECT_SOURCE_DIR}/tests/firmware/qei/rv32_no_libgcc.cmake)
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/rv32 -DREJECT=libgcc -P ${PROJECT_SOURCE_DIR}/tests/firmware/can/rv32_no_float.cmake)

@@ -17,4 +17,4 @@ string(REPLACE ";" "|" qei_sources "${qei_sources}")
 cpsdrive_add_program_test(qei_driver_builds_for_rv32 LABEL firmware
   COMMAND ${CMAKE_COMMAND} -DCXX=${CPSDRIVE_RV32_CXX} -DNM=${CPSDRIVE_RV32_NM}
           "-DINCLUDES=${qei_includes}|${PROJECT_SOURCE_DIR}/firmware/hal/include" "-DSOURCES=${qei_sources}"
-          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/rv32 -P ${CMAKE_CURRENT_SOURCE_DIR}/rv32_no_libgcc.cmake)
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/rv32 -DREJECT=libgcc -P ${PROJECT_SOURCE_DIR}/tests/firmware/can/rv32_no_float.cmake)
