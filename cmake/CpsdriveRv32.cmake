@@ -60,7 +60,10 @@ set(CPSDRIVE_RV32_ARCH_FLAGS -march=rv32imc -misa-spec=2.2 -mabi=ilp32)
 set(CPSDRIVE_RV32_CXX_FLAGS
     ${CPSDRIVE_RV32_ARCH_FLAGS} -std=c++20 -Os -ffreestanding -fno-exceptions -fno-rtti
     -fno-threadsafe-statics -fno-use-cxa-atexit -nostdlib -nostdinc++ -ffunction-sections -fdata-sections
-    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
+    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror
+    # The soft core's stack is 2 KiB: a function whose frame alone takes a quarter of it fails the
+    # build (a large struct built in a temporary did once; tests/firmware/board paints the stack too).
+    -Wframe-larger-than=512)
 
 function(cpsdrive_add_rv32_image name)
   cmake_parse_arguments(ARG "ALLOW_FLOAT" "LINKER_SCRIPT;TEXT_BUDGET;RAM_BUDGET;STACK_SIZE"

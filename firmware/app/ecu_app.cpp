@@ -6,6 +6,8 @@
 #include "cpsdrive/fw/hal/cpu.h"
 #include "cpsdrive/fw/hal/mmio.h"
 
+#include <string.h>
+
 namespace cpsdrive::fw {
 namespace {
 
@@ -18,6 +20,10 @@ uint32_t now_cycles() {
 // ---------------------------------------------------------------- ports of the control logic
 bool port_send(void* ctx, const can_frame* f) {
   return sja1000_send(&static_cast<ecu_app*>(ctx)->can, f);
+}
+
+uint32_t port_now_ms(void* ctx) {
+  return ecu_app_now_ms(static_cast<ecu_app*>(ctx));
 }
 
 ecu_infer_result port_infer(void* ctx, const int16_t obs[observation_elements], uint32_t* action,
@@ -130,7 +136,9 @@ ecu_app* ecu_app_instance(void) {
 void ecu_app_init(ecu_app* a) {
   (void)hal::irq_save_disable();
   const ecu_app_stats kept = a->stats;  // counters since power-on survive an application restart
-  *a = ecu_app{};
+  // memset, not `*a = ecu_app{}`: the compiler may build that value in a 2 KiB temporary on the
+  // stack, which is the whole of the soft core's stack (the rv32 test's stack paint caught it).
+  memset(a, 0, sizeof *a);
   a->stats = kept;
   ++a->stats.boots;
 
@@ -168,7 +176,7 @@ void ecu_app_init(ecu_app* a) {
   for (uint8_t line : lines) intc_enable(&a->ic, line);
 
   const ecu_config config{};
-  const ecu_ports ports{a, port_send, port_infer};
+  const ecu_ports ports{a, port_send, port_infer, port_now_ms};
   ecu_core_init(&a->core, &config, &ports, 0);
   ecu_core_boot_done(&a->core, a->network_ok, 0);
   if (wdt_reset_was_watchdog(&a->wd)) ecu_core_raise(&a->core, fault_code::watchdog_reset, 0);

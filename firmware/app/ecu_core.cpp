@@ -3,6 +3,8 @@
 
 #include "cpsdrive/fw/board_map.h"
 
+#include <string.h>
+
 namespace cpsdrive::fw {
 namespace {
 
@@ -119,7 +121,8 @@ void send_actuation(ecu_core* e, uint8_t counter, uint8_t policy_action, actuati
   }
 }
 
-void run_step(ecu_core* e, uint32_t now_ms, uint32_t frames_done_ms) {
+// now_ms: when the step's last SENSOR frame was handed in.
+void run_step(ecu_core* e, uint32_t now_ms) {
   ++e->stats.steps;
   const uint32_t dt = e->have_last ? now_ms - e->last_step_ms : e->config.control_period_ms;
   e->last = e->pending;
@@ -166,12 +169,12 @@ void run_step(ecu_core* e, uint32_t now_ms, uint32_t frames_done_ms) {
     r.source = actuation_source::fail_safe;
     fail_safe_controls(e, &r.steer_milli, &r.throttle_milli, &r.brake_milli);
   }
-  if (now_ms - frames_done_ms > e->config.step_deadline_ms) {
-    ++e->stats.deadline_misses;
-    raise(e, fault_code::deadline_miss);
-  }
   send_actuation(e, e->pending_counter, r.policy_action, r.source, r.steer_milli, r.throttle_milli,
                  r.brake_milli);
+  if (e->ports.now_ms && e->ports.now_ms(e->ports.ctx) - now_ms > e->config.step_deadline_ms) {
+    ++e->stats.deadline_misses;  // the command went out anyway: late is better than none
+    raise(e, fault_code::deadline_miss);
+  }
 
   // Recovery: only steps whose frames were all clean and whose inference worked count.
   if (e->step_clean && infer_ok) {
@@ -205,7 +208,7 @@ void file_sensor(ecu_core* e, uint8_t bit, uint8_t counter, uint32_t now_ms) {
   e->pending_have |= bit;
   if (e->pending_have == all_sensors) {
     e->pending_have = 0;
-    if (e->state != ecu_state::boot) run_step(e, now_ms, now_ms);
+    if (e->state != ecu_state::boot) run_step(e, now_ms);
   }
 }
 
@@ -269,7 +272,7 @@ void ecu_action_controls(const ecu_action_levels* levels, uint8_t action, int16_
 }
 
 void ecu_core_init(ecu_core* e, const ecu_config* config, const ecu_ports* ports, uint32_t now_ms) {
-  *e = ecu_core{};
+  memset(e, 0, sizeof *e);  // in place: a value-initialised temporary would be a large stack frame
   e->config = *config;
   e->ports = *ports;
   e->state = ecu_state::boot;

@@ -1,6 +1,8 @@
 // cpsdrive::fw the safety monitor (safety_monitor.h).
 #include "cpsdrive/fw/app/safety_monitor.h"
 
+#include <string.h>
+
 namespace cpsdrive::fw {
 namespace {
 
@@ -20,7 +22,7 @@ uint8_t with_steer(uint8_t action, uint8_t steer_index) {
 }  // namespace
 
 void safety_monitor_init(safety_monitor* m, const safety_config* config) {
-  *m = safety_monitor{};
+  memset(m, 0, sizeof *m);  // in place: a value-initialised temporary would be a large stack frame
   m->config = *config;
   safety_monitor_restart(m);
 }

@@ -32,7 +32,8 @@ bool on_send(void*, const fw::can_frame* f) {
   FUZZ_CHECK(m != nullptr);
   double values[fw::max_signals_per_message] = {};
   const fw::codec_status st = fw::decode_message(*f, values, m->signal_count);
-  if (st != fw::codec_status::ok) std::fprintf(stderr, "frame 0x%03x: %s\n", static_cast<unsigned>(f->id), fw::codec_status_name(st));
+  if (st != fw::codec_status::ok)
+    std::fprintf(stderr, "frame 0x%03x: %s\n", static_cast<unsigned>(f->id), fw::codec_status_name(st));
   FUZZ_CHECK(st == fw::codec_status::ok);
   if (f->id == fw::msg_id_actuation) {
     ++g.actuations;
@@ -73,7 +74,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   g.timeouts = (data[0] & 2u) != 0;
   fw::ecu_config cfg{};
   cfg.safety_enabled = (data[0] & 1u) != 0;
-  const fw::ecu_ports ports{nullptr, on_send, on_infer};
+  const fw::ecu_ports ports{nullptr, on_send, on_infer, nullptr};
   static fw::ecu_core ecu;  // large: not on the stack
   std::uint32_t now = 0;
   fw::ecu_core_init(&ecu, &cfg, &ports, now);
@@ -83,7 +84,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::uint8_t* r = data + at;
     for (unsigned k = 0; k < r[0]; ++k) fw::ecu_core_on_tick(&ecu, ++now);
     fw::can_frame frame{};
-    frame.id = (static_cast<std::uint32_t>(r[1]) | static_cast<std::uint32_t>(r[2]) << 8) & fw::can_max_std_id;
+    frame.id =
+        (static_cast<std::uint32_t>(r[1]) | static_cast<std::uint32_t>(r[2]) << 8) & fw::can_max_std_id;
     const std::uint8_t dlc = static_cast<std::uint8_t>(r[3] & 0x0Fu);
     frame.dlc = dlc > fw::can_max_dlc ? fw::can_max_dlc : dlc;
     std::memcpy(frame.data, r + 4, sizeof frame.data);

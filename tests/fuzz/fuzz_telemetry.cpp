@@ -35,7 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fw::telemetry_decoder_init(&again);
     fw::telemetry_record back{};
     int ok = 0;
-    for (std::size_t k = 0; k < n; ++k) ok += fw::telemetry_decoder_feed(&again, frame[k], &back) == fw::telemetry_record_ok;
+    for (std::size_t k = 0; k < n; ++k)
+      ok += fw::telemetry_decoder_feed(&again, frame[k], &back) == fw::telemetry_record_ok;
     FUZZ_CHECK(ok == 1 && same(rec, back));
   }
   FUZZ_CHECK(d.records + d.bad_crc + d.bad_format <= delimiters);

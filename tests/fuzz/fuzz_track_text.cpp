@@ -32,8 +32,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(reparsed);  // to_text() of a parsed spec parses
   // The text holds radius and angle, the spec length and curvature: a round trip keeps them within
   // rounding (docs/sim-track.md: 1e-14 relative), but not always to the last bit (docs/fuzzing.md).
-  FUZZ_CHECK(again.name == spec.name && again.lanes == spec.lanes && again.segments.size() == spec.segments.size());
-  const auto close = [](double a, double b) { return std::fabs(a - b) <= 1e-12 * std::fmax(std::fabs(a), std::fabs(b)); };
+  FUZZ_CHECK(again.name == spec.name && again.lanes == spec.lanes &&
+             again.segments.size() == spec.segments.size());
+  const auto close = [](double a, double b) {
+    return std::fabs(a - b) <= 1e-12 * std::fmax(std::fabs(a), std::fabs(b));
+  };
   FUZZ_CHECK(close(again.lane_width_m, spec.lane_width_m));
   for (std::size_t i = 0; i < spec.segments.size(); ++i) {
     FUZZ_CHECK(close(again.segments[i].length_m, spec.segments[i].length_m));

@@ -26,7 +26,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     image[k] = static_cast<std::int32_t>(w);
   }
   constexpr std::uint32_t n = hls::weight_image_words<C>();
-  if (reseal && n_words == n) image[n - 1] = static_cast<std::int32_t>(hls::weight_image_crc<C>(image.data()));
+  if (reseal && n_words == n)
+    image[n - 1] = static_cast<std::int32_t>(hls::weight_image_crc<C>(image.data()));
 
   static hls::ddqn_core<C> core{};  // large: kept out of the stack; reset below on every input
   core = hls::ddqn_core<C>{};

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "cpsdrive/fw/can_db.h"
 #include "cpsdrive/fw/app/telemetry.h"
 #include "cpsdrive/fw/board_map.h"
+#include "cpsdrive/fw/can_db.h"
 #include "cpsdrive/fw/can_messages.h"
 #include "cpsdrive/hls/ddqn_top.hpp"
 #include "cpsdrive/hls/weight_image.hpp"
@@ -77,8 +77,12 @@ void ecu_seeds(const fs::path& root) {
 
   std::vector<std::uint8_t> uart{0x41, 0x00};  // a stray byte and a delimiter first
   for (std::uint32_t n = 0; n < 3; ++n) {
-    fw::telemetry_record r{2, 5, 0, 100 * n, 2000 * n, static_cast<std::int32_t>(1948 * n), -3, 1200, -120,
-                           static_cast<std::uint16_t>(n), 0};
+    fw::telemetry_record r{2,        5,
+                           0,        100 * n,
+                           2000 * n, static_cast<std::int32_t>(1948 * n),
+                           -3,       1200,
+                           -120,     static_cast<std::uint16_t>(n),
+                           0};
     std::uint8_t frame[fw::telemetry_frame_max];
     const std::size_t len = fw::telemetry_encode(&r, frame, sizeof frame);
     uart.insert(uart.end(), frame, frame + len);
@@ -88,29 +92,29 @@ void ecu_seeds(const fs::path& root) {
   // ELF32, little-endian, RISC-V executable: one PT_LOAD of 8 bytes (nop; ebreak) at the ROM's base,
   // with 8 more bytes of memory size than file size.
   std::vector<std::uint8_t> elf{0x7F, 'E', 'L', 'F', 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0};
-  put_le(elf, 2, 2);           // e_type EXEC
-  put_le(elf, 243, 2);         // e_machine RISC-V
-  put_le(elf, 1, 4);           // e_version
+  put_le(elf, 2, 2);                    // e_type EXEC
+  put_le(elf, 243, 2);                  // e_machine RISC-V
+  put_le(elf, 1, 4);                    // e_version
   put_le(elf, fw::board::rom_base, 4);  // e_entry
-  put_le(elf, 52, 4);          // e_phoff
-  put_le(elf, 0, 4);           // e_shoff
-  put_le(elf, 0, 4);           // e_flags
-  put_le(elf, 52, 2);          // e_ehsize
-  put_le(elf, 32, 2);          // e_phentsize
-  put_le(elf, 1, 2);           // e_phnum
-  put_le(elf, 40, 2);          // e_shentsize
-  put_le(elf, 0, 2);           // e_shnum
-  put_le(elf, 0, 2);           // e_shstrndx
-  put_le(elf, 1, 4);           // p_type LOAD
-  put_le(elf, 84, 4);          // p_offset
+  put_le(elf, 52, 4);                   // e_phoff
+  put_le(elf, 0, 4);                    // e_shoff
+  put_le(elf, 0, 4);                    // e_flags
+  put_le(elf, 52, 2);                   // e_ehsize
+  put_le(elf, 32, 2);                   // e_phentsize
+  put_le(elf, 1, 2);                    // e_phnum
+  put_le(elf, 40, 2);                   // e_shentsize
+  put_le(elf, 0, 2);                    // e_shnum
+  put_le(elf, 0, 2);                    // e_shstrndx
+  put_le(elf, 1, 4);                    // p_type LOAD
+  put_le(elf, 84, 4);                   // p_offset
   put_le(elf, fw::board::rom_base, 4);  // p_vaddr
   put_le(elf, fw::board::rom_base, 4);  // p_paddr
-  put_le(elf, 8, 4);           // p_filesz
-  put_le(elf, 16, 4);          // p_memsz
-  put_le(elf, 5, 4);           // p_flags R+X
-  put_le(elf, 4, 4);           // p_align
-  put_le(elf, 0x00000013u, 4);  // nop
-  put_le(elf, 0x00100073u, 4);  // ebreak
+  put_le(elf, 8, 4);                    // p_filesz
+  put_le(elf, 16, 4);                   // p_memsz
+  put_le(elf, 5, 4);                    // p_flags R+X
+  put_le(elf, 4, 4);                    // p_align
+  put_le(elf, 0x00000013u, 4);          // nop
+  put_le(elf, 0x00100073u, 4);          // ebreak
   write(root / "fuzz_elf_image" / "minimal.elf", elf);
 }
 }  // namespace

@@ -20,6 +20,7 @@ struct harness {
   std::uint32_t next_action = 5;  // straight, accelerate
   ecu_infer_result next_result = ecu_infer_ok;
   std::uint32_t infers = 0;
+  std::uint32_t infer_ms = 0;
   ecu_core ecu{};
   std::uint32_t now = 0;
 
@@ -27,15 +28,17 @@ struct harness {
     static_cast<harness*>(ctx)->sent.push_back(*f);
     return true;
   }
+  static std::uint32_t clock(void* ctx) { return static_cast<harness*>(ctx)->now; }
   static ecu_infer_result infer(void* ctx, const int16_t*, std::uint32_t* action, std::uint32_t* cycles) {
     auto* h = static_cast<harness*>(ctx);
     ++h->infers;
+    h->now += h->infer_ms;  // a slow accelerator (or a slow step) lets time pass
     *action = h->next_action;
     *cycles = 140;
     return h->next_result;
   }
   explicit harness(ecu_config cfg = {}) {
-    const ecu_ports ports{this, &harness::send, &harness::infer};
+    const ecu_ports ports{this, &harness::send, &harness::infer, &harness::clock};
     ecu_core_init(&ecu, &cfg, &ports, now);
     ecu_core_boot_done(&ecu, true, now);
     sent.clear();
@@ -251,7 +254,7 @@ TEST_CASE("ecu treats an accelerator timeout as a fault into the safe state", "[
 TEST_CASE("ecu with an invalid network stays in FAULT and answers fail-safe", "[firmware][app]") {
   harness h;
   ecu_config cfg{};
-  const ecu_ports ports{&h, &harness::send, &harness::infer};
+  const ecu_ports ports{&h, &harness::send, &harness::infer, &harness::clock};
   ecu_core_init(&h.ecu, &cfg, &ports, 0);
   ecu_core_boot_done(&h.ecu, false, 0);
   CHECK(h.ecu.state == ecu_state::fault);
@@ -289,4 +292,20 @@ TEST_CASE("ecu sends heartbeat status and fault frames every 100 ms", "[firmware
   CHECK(st.ecu_state == static_cast<std::uint8_t>(ecu_state::running));
   CHECK(st.inference_time == 1);  // 140 cycles at 100 MHz = 1.4 us
   CHECK(h.frames_with(msg_id_fault_codes).size() == 5);
+}
+
+TEST_CASE("ecu counts a step whose actuation leaves after its deadline", "[firmware][app]") {
+  harness h;
+  h.step(1);
+  h.infer_ms = 12;  // over the 10 ms deadline
+  h.step(2);
+  CHECK(h.ecu.stats.deadline_misses == 1);
+  CHECK(h.ecu.last_fault == fault_code::deadline_miss);
+  CHECK(h.actuations().size() == 2);  // sent anyway
+  h.infer_ms = 9;                     // within it
+  h.step(3);
+  CHECK(h.ecu.stats.deadline_misses == 1);
+  h.infer_ms = 0;
+  h.step(4);
+  CHECK(h.ecu.active_faults == 0);  // transient: cleared by the clean step
 }

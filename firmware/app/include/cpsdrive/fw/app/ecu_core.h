@@ -66,6 +66,9 @@ struct ecu_ports {
   // The accelerator: action 0..8 and the time it took in CPU cycles.
   ecu_infer_result (*infer)(void* ctx, const int16_t obs[observation_elements], uint32_t* action,
                             uint32_t* cycles);
+  // Milliseconds now, read when the step's ACTUATION is queued, to check the step's deadline against
+  // the time its last SENSOR frame was handed in. May be null (then no deadline is checked).
+  uint32_t (*now_ms)(void* ctx);
 };
 
 struct ecu_stats {
