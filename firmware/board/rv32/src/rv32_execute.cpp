@@ -59,6 +59,29 @@ std::uint32_t muldiv(std::uint32_t f3, std::uint32_t a, std::uint32_t b) {
   }
 }
 
+// The base integer operations shared by OP and OP-IMM (funct3), with `alt` the funct7 0x20 variant
+// (sub, sra). Shift amounts are the low 5 bits of b.
+std::uint32_t alu(std::uint32_t f3, bool alt, std::uint32_t a, std::uint32_t b) {
+  switch (f3) {
+    case 0:
+      return alt ? a - b : a + b;
+    case 1:
+      return a << (b & 31u);
+    case 2:
+      return s(a) < s(b) ? 1u : 0u;
+    case 3:
+      return a < b ? 1u : 0u;
+    case 4:
+      return a ^ b;
+    case 5:
+      return alt ? static_cast<std::uint32_t>(s(a) >> (b & 31u)) : a >> (b & 31u);
+    case 6:
+      return a | b;
+    default:
+      return a & b;
+  }
+}
+
 }  // namespace
 
 bool rv32_core::execute(std::uint32_t in, std::uint32_t raw, std::uint32_t length) {
@@ -155,80 +178,19 @@ bool rv32_core::execute(std::uint32_t in, std::uint32_t raw, std::uint32_t lengt
       break;
     }
     case 0x13: {  // OP-IMM
-      const std::uint32_t imm = imm_i(in);
-      const unsigned shamt = rs2;  // imm[4:0]; imm[5] set is reserved on RV32 (f7 checks below)
-      std::uint32_t v = 0;
-      switch (f3) {
-        case 0:
-          v = a + imm;
-          break;
-        case 2:
-          v = s(a) < s(imm) ? 1u : 0u;
-          break;
-        case 3:
-          v = a < imm ? 1u : 0u;
-          break;
-        case 4:
-          v = a ^ imm;
-          break;
-        case 6:
-          v = a | imm;
-          break;
-        case 7:
-          v = a & imm;
-          break;
-        case 1:
-          if (f7 != 0) return illegal();
-          v = a << shamt;
-          break;
-        default:  // 5
-          if (f7 == 0) {
-            v = a >> shamt;
-          } else if (f7 == 0x20) {
-            v = static_cast<std::uint32_t>(s(a) >> shamt);
-          } else {
-            return illegal();
-          }
-          break;
-      }
-      write_reg(rd, v);
+      // Only the shifts have a funct7 (imm[11:5]): 0 for slli / srli, 0x20 for srai; imm[5] set is
+      // reserved on RV32, and so is every other value. The shift amount is imm[4:0] = rs2.
+      const bool shift = f3 == 1 || f3 == 5;
+      if (shift && !(f7 == 0 || (f3 == 5 && f7 == 0x20))) return illegal();
+      write_reg(rd, alu(f3, shift && f7 == 0x20, a, shift ? rs2 : imm_i(in)));
       break;
     }
     case 0x33: {  // OP and the M extension
       std::uint32_t v = 0;
       if (f7 == 1) {
         v = muldiv(f3, a, b);
-      } else if (f7 == 0) {
-        switch (f3) {
-          case 0:
-            v = a + b;
-            break;
-          case 1:
-            v = a << (b & 31u);
-            break;
-          case 2:
-            v = s(a) < s(b) ? 1u : 0u;
-            break;
-          case 3:
-            v = a < b ? 1u : 0u;
-            break;
-          case 4:
-            v = a ^ b;
-            break;
-          case 5:
-            v = a >> (b & 31u);
-            break;
-          case 6:
-            v = a | b;
-            break;
-          default:
-            v = a & b;
-            break;
-        }
-      } else if (f7 == 0x20 && f3 == 0) {
-        v = a - b;
-      } else if (f7 == 0x20 && f3 == 5) {
-        v = static_cast<std::uint32_t>(s(a) >> (b & 31u));
+      } else if (f7 == 0 || (f7 == 0x20 && (f3 == 0 || f3 == 5))) {
+        v = alu(f3, f7 == 0x20, a, b);
       } else {
         return illegal();
       }
