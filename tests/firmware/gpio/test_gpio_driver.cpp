@@ -3,6 +3,7 @@
 // not a DIP switch, not a switch already held at boot).
 #include <catch2/catch.hpp>
 
+#include "../intc/intc_rig.hpp"
 #include "cpsdrive/board/board_bus.hpp"
 #include "cpsdrive/board/gpio_model.hpp"
 #include "cpsdrive/board/hosted_cpu.hpp"
@@ -20,22 +21,11 @@ using cpsdrive::board::intc_model;
 
 namespace {
 
-struct board {
-  board_bus bus;
-  intc_model intc;
-  gpio_model io;
-  hosted_cpu cpu{bus};
-  fw::intc ic{};
+struct board : cpsdrive::board::test::intc_rig<gpio_model> {
+  gpio_model& io = model;
   fw::gpio g{};
 
-  board() {
-    bus.map(fw::board::intc_base, fw::board::periph_window, intc);
-    bus.map(fw::board::gpio_base, fw::board::periph_window, io);
-    intc.connect(fw::board::irq_gpio, &io.irq());
-    bus.set_settle_hook([this] { intc.update(); });  // as the ECU board wires it
-    cpu.connect_irq(&intc.irq());
-    cpu.set_interrupt_handler([this] { fw::intc_dispatch(&ic); });
-  }
+  board() : intc_rig(fw::board::gpio_base, fw::board::irq_gpio) {}
 
   void boot() {
     fw::intc_init(&ic, fw::board::intc_base);

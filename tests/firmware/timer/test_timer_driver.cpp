@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <vector>
 
+#include "../intc/intc_rig.hpp"
 #include "cpsdrive/board/board_bus.hpp"
 #include "cpsdrive/board/hosted_cpu.hpp"
 #include "cpsdrive/board/intc_model.hpp"
@@ -24,22 +25,11 @@ using cpsdrive::board::timer_model;
 
 namespace {
 
-struct board {
-  board_bus bus;
-  intc_model intc;
-  timer_model tmr;
-  hosted_cpu cpu{bus};
-  fw::intc ic{};
+struct board : cpsdrive::board::test::intc_rig<timer_model> {
+  timer_model& tmr = model;
   fw::timer t{};
 
-  board() {
-    bus.map(fw::board::intc_base, fw::board::periph_window, intc);
-    bus.map(fw::board::timer_base, fw::board::periph_window, tmr);
-    intc.connect(fw::board::irq_timer, &tmr.irq());
-    bus.set_settle_hook([this] { intc.update(); });  // as the ECU board wires it
-    cpu.connect_irq(&intc.irq());
-    cpu.set_interrupt_handler([this] { fw::intc_dispatch(&ic); });
-  }
+  board() : intc_rig(fw::board::timer_base, fw::board::irq_timer) {}
 
   // The firmware's start-up: the intc, the timer with its tick on the intc, interrupts on.
   void boot(uint32_t tick_cycles, fw::timer_tick_fn on_tick, void* ctx) {

@@ -5,6 +5,7 @@
 // stop it, wdt_stop (both registers) does.
 #include <catch2/catch.hpp>
 
+#include "../intc/intc_rig.hpp"
 #include "cpsdrive/board/board_bus.hpp"
 #include "cpsdrive/board/hosted_cpu.hpp"
 #include "cpsdrive/board/intc_model.hpp"
@@ -38,23 +39,13 @@ struct app {
   unsigned gave_up = 0;
 };
 
-struct board {
-  board_bus bus;
-  intc_model intc;
-  wdt_model wdt;  // the ECU's width (default_width = 22)
-  hosted_cpu cpu{bus};
-  fw::intc ic{};
+struct board : cpsdrive::board::test::intc_rig<wdt_model> {
+  wdt_model& wdt = model;  // the ECU's width (default_width = 22)
   fw::wdt w{};
   app a{this};
   cycles reset_at = 0;
 
-  board() {
-    bus.map(fw::board::intc_base, fw::board::periph_window, intc);
-    bus.map(fw::board::wdt_base, fw::board::periph_window, wdt);
-    intc.connect(fw::board::irq_wdt, &wdt.irq());
-    bus.set_settle_hook([this] { intc.update(); });  // as the ECU board wires it
-    cpu.connect_irq(&intc.irq());
-    cpu.set_interrupt_handler([this] { fw::intc_dispatch(&ic); });
+  board() : intc_rig(fw::board::wdt_base, fw::board::irq_wdt) {
     wdt.on_reset([this] { reset_at = bus.now(); });
   }
 
