@@ -4,9 +4,6 @@
 namespace cpsdrive::fw {
 namespace {
 
-// The NO_VEHICLE sentinel of SENSOR_GAP.gap, from the generated table (the DBC's VAL_).
-constexpr uint16_t gap_no_vehicle_raw = static_cast<uint16_t>(signal_table[sig_sensor_gap_gap].none_raw);
-
 int16_t saturate16(int32_t v) {
   return static_cast<int16_t>(v > 32767 ? 32767 : (v < -32768 ? -32768 : v));
 }

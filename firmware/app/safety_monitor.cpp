@@ -9,7 +9,6 @@ namespace {
 int32_t abs32(int32_t v) {
   return v < 0 ? -v : v;
 }
-constexpr uint16_t gap_no_vehicle_raw = static_cast<uint16_t>(signal_table[sig_sensor_gap_gap].none_raw);
 
 // action = 3 * steer index + longitudinal index (steer 0 left, 1 straight, 2 right; 0 brake).
 uint8_t with_brake(uint8_t action) {

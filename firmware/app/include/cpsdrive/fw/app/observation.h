@@ -16,6 +16,10 @@ namespace cpsdrive::fw {
 inline constexpr unsigned observation_elements = 16;
 inline constexpr int32_t observation_one = 1 << 10;  // 1.0 in in_t raw bits
 
+// The NO_VEHICLE sentinel of SENSOR_GAP.gap, from the generated table (the DBC's VAL_).
+inline constexpr uint16_t gap_no_vehicle_raw =
+    static_cast<uint16_t>(signal_table[sig_sensor_gap_gap].none_raw);
+
 // The five SENSOR messages of one control step (all with the same alive counter).
 struct sensor_step {
   sensor_ego_raw ego;
