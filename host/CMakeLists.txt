@@ -18,7 +18,7 @@ cpsdrive_warnings(cpsdrive_host_cli_args)
 # The `cpsdrive` executable: main.cpp dispatches to the subcommands, one file each
 # (cli/cmd_<name>.cpp registers itself), so a new subcommand is a new file.
 file(GLOB cpsdrive_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_*.cpp)
-add_executable(cpsdrive cli/main.cpp cli/rl_options.cpp ${cpsdrive_cli_commands})
+add_executable(cpsdrive cli/main.cpp cli/rl_options.cpp cli/uml_rerun.cpp ${cpsdrive_cli_commands})
 target_link_libraries(cpsdrive PRIVATE cpsdrive_host_cli_args cpsdrive_host_scr cpsdrive_host_can cpsdrive_sim_render
   cpsdrive_sim_driver cpsdrive_fw_messages cpsdrive_fw_e2e cpsdrive_base cpsdrive_host_rl_fixed cpsdrive_host_rl_platoon)
 cpsdrive_warnings(cpsdrive)
@@ -31,3 +31,30 @@ target_link_libraries(cpsdrive PRIVATE cpsdrive_host_can_bench)
 # RL trainer core (src/rl/CMakeLists.txt; headers in include/cpsdrive/host/rl): the q_backend interface,
 # the Eigen float back end, replay, the DQN trainer and CartPole-v1 (docs/rl-trainer.md).
 add_subdirectory(src/rl)
+
+# The ECU as a node of a HIL run (include/cpsdrive/host/ecu): the firmware on the emulated board, its
+# CAN controller on a caller's wire, the wheel and IMU driven from the vehicle's frames (docs/hil.md).
+add_library(cpsdrive_host_ecu STATIC src/ecu/ecu_node.cpp)
+target_include_directories(cpsdrive_host_ecu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(cpsdrive_host_ecu PUBLIC cpsdrive_board_hosted_ecu cpsdrive_fw_messages PRIVATE cpsdrive_hls)
+cpsdrive_warnings(cpsdrive_host_ecu)
+
+# The HIL gateway (include/cpsdrive/host/hil): the step's frames, the ECU's answer, the lockstep
+# session and its two links, SocketCAN (the ECU is cpsdrive-ecu) and in-process (the ECU runs here).
+add_library(cpsdrive_host_hil STATIC src/hil/step_frames.cpp src/hil/actuation.cpp src/hil/hil_session.cpp
+  src/hil/socketcan_link.cpp src/hil/inproc_link.cpp src/hil/ecu_child.cpp
+  src/hil/raw_step_ping_pong.cpp)
+target_include_directories(cpsdrive_host_hil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(cpsdrive_host_hil PUBLIC cpsdrive_host_can cpsdrive_host_ecu cpsdrive_sim_env cpsdrive_base)
+cpsdrive_warnings(cpsdrive_host_hil)
+target_link_libraries(cpsdrive PRIVATE cpsdrive_host_hil)
+target_compile_definitions(cpsdrive PRIVATE CPSDRIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `cpsdrive-ecu`: the ECU board as a process of its own on SocketCAN (ecu/, docs/hil.md). Built beside
+# `cpsdrive`, which starts it for `cpsdrive hil`.
+add_executable(cpsdrive-ecu ecu/main.cpp ecu/ecu_process.cpp ecu/uart_outputs.cpp)
+target_link_libraries(cpsdrive-ecu PRIVATE cpsdrive_host_ecu cpsdrive_host_can cpsdrive_host_cli_args cpsdrive_base)
+target_compile_definitions(cpsdrive-ecu PRIVATE
+  CPSDRIVE_DEFAULT_WEIGHTS="${CMAKE_CURRENT_SOURCE_DIR}/weights/default16.img")
+cpsdrive_warnings(cpsdrive-ecu)
+add_dependencies(cpsdrive cpsdrive-ecu)

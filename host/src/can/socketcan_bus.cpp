@@ -430,6 +430,7 @@ std::optional<fw::can_frame> socketcan_bus::receive_message_for(std::chrono::mic
       continue;
     }
     ++stats_.received;
+    last_message_time_ = info.timestamp;
     fw::can_frame out{};
     out.id = k.can_id & CAN_SFF_MASK;
     out.dlc = k.len;

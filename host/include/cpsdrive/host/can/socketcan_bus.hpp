@@ -77,6 +77,9 @@ class socketcan_bus final : public bus {
   boost::system::error_code send_now(const fw::can_frame& f);
   std::optional<fw::can_frame> receive_message_for(std::chrono::microseconds timeout,
                                                    boost::system::error_code& ec);
+  // The kernel's receive time (SO_TIMESTAMPNS, CLOCK_REALTIME) of the last frame receive_message_for
+  // handed out: the lockstep's latency without a clock read of its own.
+  std::chrono::nanoseconds last_message_time() const noexcept { return last_message_time_; }
 
   // True after an error frame reported bus-off, until a data frame is received again (the
   // controller recovered) or clear_bus_off() is called. Sends fail with bus_errc::bus_off meanwhile.
@@ -122,6 +125,7 @@ class socketcan_bus final : public bus {
   bus_stats stats_{};
   std::uint32_t last_overflow_ = 0;  // SO_RXQ_OVFL is cumulative per socket
   bool bus_off_ = false;
+  std::chrono::nanoseconds last_message_time_{};
   std::chrono::microseconds receive_timeout_{-1};  // SO_RCVTIMEO currently set (-1: never set)
   std::shared_ptr<bool> alive_ = std::make_shared<bool>(true);
 };

@@ -1,0 +1,150 @@
+// cpsdrive-ecu: the real-time loop (ecu_process.hpp).
+#include "ecu_process.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <boost/asio/error.hpp>
+#include <boost/asio/io_context.hpp>
+#include <iostream>
+
+#include "cpsdrive/fw/board_map.h"
+#include "cpsdrive/fw/can_messages.h"
+#include "cpsdrive/host/can/socketcan_bus.hpp"
+#include "cpsdrive/host/ecu/ecu_node.hpp"
+
+namespace cpsdrive::ecu_app {
+namespace {
+
+constexpr std::int64_t ns_per_cycle = 1'000'000'000LL / cpsdrive::fw::board::cpu_hz;
+constexpr board::cycles slice = 20 * cpsdrive::fw::board::cpu_hz / 1'000'000;  // 20 us
+constexpr int max_slices_ahead = 50;                                             // 1 ms
+constexpr std::chrono::microseconds idle_wait{1000};
+
+std::chrono::nanoseconds realtime_now() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_REALTIME, &ts);
+  return std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec);
+}
+
+const char* state_name(int s) {
+  static const char* const names[] = {"BOOT", "WAIT_HOST", "RUNNING", "SAFETY_OVERRIDE", "FAIL_SAFE", "FAULT"};
+  return s >= 0 && s < 6 ? names[s] : "?";
+}
+
+// The controller's transmissions go straight to the socket.
+struct socket_wire final : board::can_wire {
+  host::can::socketcan_bus* bus = nullptr;
+  process_figures* fig = nullptr;
+  board::cycles last_sensor_in = 0;
+  bool step_open = false;
+  void transmit(const fw::can_frame& f, board::cycles when) override {
+    if (bus->send_now(f)) ++fig->send_errors;
+    ++fig->frames_out;
+    if (f.id == fw::msg_id_actuation && step_open) {
+      fig->turnaround_ns.push_back(static_cast<std::int64_t>(when - last_sensor_in) * ns_per_cycle);
+      step_open = false;
+    }
+  }
+};
+
+void print_status(const host::ecu::ecu_node& node, const process_figures& fig) {
+  const fw::ecu_app& a = node.app();
+  std::cerr << "cpsdrive-ecu: state " << state_name(static_cast<int>(a.core.state)) << ", steps " << a.core.stats.steps
+            << ", actuations " << a.core.stats.actuations << ", overrides " << a.core.safety.stats.overrides
+            << ", frames in/out " << fig.frames_in << "/" << fig.frames_out << ", boots " << node.boots() << std::endl;
+}
+
+// The application's counters since its last (re)start, added to the run's.
+void add_application_counts(const host::ecu::ecu_node& node, process_figures& fig) {
+  const fw::ecu_app& a = node.app();
+  const fw::ecu_stats& s = a.core.stats;
+  fig.steps += s.steps;
+  fig.actuations += s.actuations;
+  fig.deadline_misses += s.deadline_misses;
+  fig.fail_safe_entries += s.fail_safe_entries;
+  fig.recoveries += s.recoveries;
+  fig.e2e_crc += s.e2e_crc;
+  fig.e2e_repeated += s.e2e_repeated;
+  fig.e2e_sequence += s.e2e_sequence;
+  fig.e2e_some_lost += s.e2e_some_lost;
+  fig.decode_errors += s.decode_errors;
+  fig.incomplete_steps += s.incomplete_steps;
+  fig.host_heartbeats += s.host_heartbeats;
+  fig.overrides += a.core.safety.stats.overrides;
+  fig.telemetry_records = a.stats.telemetry_records;  // since power-on: survives a restart
+  fig.telemetry_dropped = a.stats.telemetry_dropped;
+}
+
+}  // namespace
+
+process_figures run_ecu_process(const process_options& options, uart_outputs& uart, process_controls& controls,
+                                const std::atomic<bool>& verbose_status) {
+  boost::asio::io_context io;
+  host::can::socketcan_options so;
+  so.interface = options.interface;
+  so.receive_buffer_bytes = 1 << 20;
+  host::can::socketcan_bus bus(io, so);
+  process_figures fig;
+  socket_wire wire;
+  wire.bus = &bus;
+  wire.fig = &fig;
+  host::ecu::ecu_node node(options.weights, wire);
+
+  const std::chrono::nanoseconds t0 = realtime_now();
+  const auto board_at = [&](std::chrono::nanoseconds t) {
+    return t <= t0 ? board::cycles{0} : static_cast<board::cycles>((t - t0).count() / ns_per_cycle);
+  };
+  std::vector<std::uint8_t> uart_bytes;
+  bool just_received = false;
+  while (!controls.stop.load(std::memory_order_relaxed)) {
+    for (unsigned r = controls.reset_requests.exchange(0); r > 0; --r) {
+      std::cerr << "cpsdrive-ecu: reset switch pressed" << std::endl;
+      add_application_counts(node, fig);  // the restart clears the application's counters
+      node.press_reset_switch();
+    }
+    if (controls.status_request.exchange(false) || verbose_status.load(std::memory_order_relaxed)) {
+      print_status(node, fig);
+    }
+    // After a frame the kernel's timestamp said what time it is; only a quiet wait needs the clock
+    // (a system call, which inside User-Mode Linux costs as much as a receive).
+    const board::cycles wall = just_received ? board::cycles{0} : board_at(realtime_now());
+    just_received = false;
+    if (wall > node.now()) node.run_until(wall);
+    if (node.take_uart(uart_bytes) > 0) {
+      uart.write(uart_bytes);
+      uart_bytes.clear();
+    }
+    boost::system::error_code ec;
+    const std::optional<fw::can_frame> f = bus.receive_message_for(idle_wait, ec);
+    if (!f) {
+      if (ec && ec != boost::asio::error::timed_out && ec != boost::asio::error::interrupted) {
+        throw boost::system::system_error(ec, "cpsdrive-ecu: receiving on " + options.interface);
+      }
+      continue;
+    }
+    ++fig.frames_in;
+    just_received = true;
+    const board::cycles arrival = board_at(bus.last_message_time());
+    if (arrival > node.now()) node.run_until(arrival);
+    if (f->id == fw::msg_id_sensor_encoder_imu) {  // the frame that completes a step's set
+      wire.last_sensor_in = node.now();
+      wire.step_open = true;
+    }
+    node.deliver(*f);
+    for (int i = 0; i < max_slices_ahead && node.can_busy(); ++i) node.run_for(slice);
+  }
+  if (node.take_uart(uart_bytes) > 0) uart.write(uart_bytes);
+
+  add_application_counts(node, fig);
+  fig.boots = node.boots();
+  fig.reset_presses = node.stats().reset_presses;
+  fig.uart_bytes = uart.bytes();
+  fig.pty_dropped = uart.pty_dropped();
+  fig.seconds = std::chrono::duration<double>(realtime_now() - t0).count();
+  fig.final_state = static_cast<int>(node.app().core.state);
+  print_status(node, fig);
+  return fig;
+}
+
+}  // namespace cpsdrive::ecu_app

@@ -1,0 +1,25 @@
+// cpsdrive::host::hil what the host does with the ECU's answer: the ACTUATION frame's command as the
+// simulator's controls, and the host's fail-safe for a step the ECU did not answer in time.
+//
+// The fail-safe is the firmware's own (ecu_core.cpp, FAIL_SAFE: controlled braking in lane), computed
+// on the host from the step's sensor values with the same integer law: brake 0.3, no throttle, steer
+// -(0.3 lateral offset + heading error in rad), at most 0.2 either way. So a car whose ECU falls silent
+// behaves as one whose ECU has declared its own fail-safe. Part of host/.
+#pragma once
+
+#include <cstdint>
+
+#include "cpsdrive/fw/can_messages.h"
+#include "cpsdrive/host/hil/step_frames.hpp"
+#include "cpsdrive/sim/vehicle.hpp"
+
+namespace cpsdrive::host::hil {
+
+inline constexpr std::int16_t host_fail_safe_brake_milli = 300;  // = fw::ecu_config::fail_safe_brake_milli
+
+// The command in the simulator's units (0.001 steps, exactly as the nine actions' levels: 120 raw is
+// the same double as 0.12); automatic gearbox.
+sim::vehicle_controls to_controls(const fw::actuation_raw& a);
+sim::vehicle_controls fail_safe_controls(const sensor_values& v);
+
+}  // namespace cpsdrive::host::hil

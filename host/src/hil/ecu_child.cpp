@@ -1,0 +1,83 @@
+// cpsdrive::host::hil cpsdrive-ecu as a child process (ecu_child.hpp).
+#include "cpsdrive/host/hil/ecu_child.hpp"
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+extern char** environ;
+
+namespace cpsdrive::host::hil {
+namespace {
+
+int shell_status(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
+}
+
+}  // namespace
+
+ecu_child::ecu_child(const std::string& program, const std::vector<std::string>& args) {
+  std::vector<std::string> all{program};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const int rc = ::posix_spawn(&pid_, program.c_str(), nullptr, nullptr, argv.data(), environ);
+  if (rc != 0) {
+    throw std::runtime_error("cannot start the ECU '" + program + "': " + std::strerror(rc) +
+                             " (build it: cmake --build build/default --target cpsdrive-ecu, or give --ecu PATH)");
+  }
+}
+
+ecu_child::~ecu_child() {
+  if (!reaped_) stop(std::chrono::milliseconds(2000));
+}
+
+bool ecu_child::running() {
+  if (reaped_) return false;
+  int status = 0;
+  const pid_t r = ::waitpid(pid_, &status, WNOHANG);
+  if (r == pid_) {
+    reaped_ = true;
+    status_ = shell_status(status);
+    return false;
+  }
+  return true;
+}
+
+void ecu_child::press_reset() {
+  if (running()) ::kill(pid_, SIGUSR1);
+}
+
+void ecu_child::kill_now() {
+  if (!running()) return;
+  ::kill(pid_, SIGKILL);
+  killed_ = true;
+}
+
+int ecu_child::stop(std::chrono::milliseconds grace) {
+  if (reaped_) return status_;
+  ::kill(pid_, SIGTERM);
+  const auto until = std::chrono::steady_clock::now() + grace;
+  while (running()) {
+    if (std::chrono::steady_clock::now() > until) {
+      ::kill(pid_, SIGKILL);
+      int status = 0;
+      ::waitpid(pid_, &status, 0);
+      reaped_ = true;
+      status_ = shell_status(status);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return status_;
+}
+
+}  // namespace cpsdrive::host::hil
