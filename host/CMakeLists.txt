@@ -28,6 +28,11 @@ cpsdrive_warnings(cpsdrive)
 add_subdirectory(src/can)
 target_link_libraries(cpsdrive PRIVATE cpsdrive_host_can_bench)
 
+# The ECU's UART telemetry on the monitoring machine, behind `cpsdrive monitor` (src/monitor/CMakeLists.txt;
+# headers in include/cpsdrive/host/monitor, docs/monitor.md).
+add_subdirectory(src/monitor)
+target_link_libraries(cpsdrive PRIVATE cpsdrive_host_monitor)
+
 # RL trainer core (src/rl/CMakeLists.txt; headers in include/cpsdrive/host/rl): the q_backend interface,
 # the Eigen float back end, replay, the DQN trainer and CartPole-v1 (docs/rl-trainer.md).
 add_subdirectory(src/rl)

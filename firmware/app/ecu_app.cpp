@@ -106,6 +106,9 @@ void send_telemetry(ecu_app* a) {
   t.revolutions = static_cast<uint16_t>(a->enc.revolutions);
   const uint32_t ov = a->core.safety.stats.overrides;
   t.overrides = static_cast<uint16_t>(ov > 65535u ? 65535u : ov);
+  t.leds = a->leds;  // the byte the GPIO shows now (ecu_app_poll drives it once per pass)
+  // The encoder interface's velocity capture (counts over the last 10 ms period) in mm/s.
+  t.speed_mmps = qei_velocity_mm_s(&a->enc);
   uint8_t frame[telemetry_frame_max];
   const size_t n = telemetry_encode(&t, frame, sizeof frame);
   if (uart16550_write(&a->uart, frame, n) == n) {

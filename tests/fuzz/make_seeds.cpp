@@ -77,12 +77,20 @@ void ecu_seeds(const fs::path& root) {
 
   std::vector<std::uint8_t> uart{0x41, 0x00};  // a stray byte and a delimiter first
   for (std::uint32_t n = 0; n < 3; ++n) {
-    fw::telemetry_record r{2,        5,
-                           0,        100 * n,
-                           2000 * n, static_cast<std::int32_t>(1948 * n),
-                           -3,       1200,
-                           -120,     static_cast<std::uint16_t>(n),
-                           0};
+    fw::telemetry_record r{2,
+                           5,
+                           0,
+                           100 * n,
+                           2000 * n,
+                           static_cast<std::int32_t>(1948 * n),
+                           -3,
+                           1200,
+                           -120,
+                           static_cast<std::uint16_t>(n),
+                           0,
+                           static_cast<std::uint8_t>(n % 2 == 0 ? 0x89 : 0x09),  // leds
+                           7791,                                                 // speed_mmps
+                           fw::telemetry_version};
     std::uint8_t frame[fw::telemetry_frame_max];
     const std::size_t len = fw::telemetry_encode(&r, frame, sizeof frame);
     uart.insert(uart.end(), frame, frame + len);

@@ -62,3 +62,5 @@ cpsdrive_add_expected_failure(scr_server_unknown_weather LABEL cli
 # The CLI as programs: --help, exit codes, messages, --json (tests/host/cli/).
 add_subdirectory(cli)
 add_subdirectory(rl)     # the RL trainer core and its CartPole-v1 check (label rl)
+add_subdirectory(monitor)  # `cpsdrive monitor` and host/monitor: the ECU's UART telemetry (label monitor)
+add_subdirectory(hil)    # the HIL gateway, cpsdrive-ecu and cpsdrive hil (label hil; SocketCAN runs inside UML)

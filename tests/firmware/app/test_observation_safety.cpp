@@ -156,6 +156,8 @@ TEST_CASE("telemetry records round trip through COBS and the CRC", "[firmware][a
   r.steer_milli = -120;
   r.revolutions = 7;
   r.overrides = 0;
+  r.leds = 0x89;  // driving, waiting for the host, alive
+  r.speed_mmps = -7791;
   std::uint8_t buf[telemetry_frame_max];
   const std::size_t n = telemetry_encode(&r, buf, sizeof buf);
   REQUIRE(n > 0);
@@ -172,12 +174,20 @@ TEST_CASE("telemetry records round trip through COBS and the CRC", "[firmware][a
   for (std::size_t i = 0; i < n; ++i)
     records += telemetry_decoder_feed(&d, buf[i], &out) == telemetry_record_ok;
   REQUIRE(records == 1);
+  CHECK(n == telemetry_frame_max);
+  CHECK(out.version == telemetry_version);
+  CHECK(out.ecu_state == 2);
+  CHECK(out.action == 5);
+  CHECK(out.uptime_ms == 0);
   CHECK(out.step == r.step);
   CHECK(out.position_mm == r.position_mm);
   CHECK(out.heading_mrad == r.heading_mrad);
   CHECK(out.wheel_angle_cdeg == r.wheel_angle_cdeg);
   CHECK(out.steer_milli == r.steer_milli);
   CHECK(out.revolutions == 7);
+  CHECK(out.overrides == 0);
+  CHECK(out.leds == 0x89);
+  CHECK(out.speed_mmps == -7791);
   // One corrupted byte: the CRC (or the COBS structure) rejects the record.
   for (std::size_t at = 0; at + 1 < n; ++at) {
     std::uint8_t bad[telemetry_frame_max];
@@ -187,5 +197,147 @@ TEST_CASE("telemetry records round trip through COBS and the CRC", "[firmware][a
     int ok = 0;
     for (std::size_t i = 0; i < n; ++i) ok += telemetry_decoder_feed(&d, bad[i], &out) == telemetry_record_ok;
     CHECK(ok == 0);
+  }
+}
+
+namespace {
+
+// A version-1 payload (28 bytes) as the firmware sent it before leds and speed were added.
+std::vector<std::uint8_t> v1_payload(std::uint32_t step, std::int32_t position_mm) {
+  std::vector<std::uint8_t> p(telemetry_payload_v1_bytes, 0);
+  p[0] = 1;
+  p[1] = 2;  // RUNNING
+  p[2] = 4;
+  p[3] = 1;  // SAFETY_OVERRIDE
+  for (int i = 0; i < 4; ++i) p[4 + i] = static_cast<std::uint8_t>(step >> (8 * i));
+  for (int i = 0; i < 4; ++i) p[8 + i] = static_cast<std::uint8_t>(1234u >> (8 * i));
+  const auto pos = static_cast<std::uint32_t>(position_mm);
+  for (int i = 0; i < 4; ++i) p[12 + i] = static_cast<std::uint8_t>(pos >> (8 * i));
+  p[16] = 0xF6;  // heading -10 mrad
+  p[17] = p[18] = p[19] = 0xFF;
+  p[20] = 0x10;  // wheel angle 0x2710 = 10000 cdeg
+  p[21] = 0x27;
+  p[24] = 3;  // revolutions
+  p[26] = 9;  // overrides
+  return p;
+}
+
+struct feed_result {
+  int records = 0;
+  int bad = 0;
+  telemetry_record last{};
+};
+
+feed_result feed(telemetry_decoder& d, const std::uint8_t* bytes, std::size_t n) {
+  feed_result r;
+  for (std::size_t i = 0; i < n; ++i) {
+    const telemetry_feed f = telemetry_decoder_feed(&d, bytes[i], &r.last);
+    r.records += f == telemetry_record_ok;
+    r.bad += f == telemetry_bad_frame;
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("telemetry decoder reads version 1 records with leds and speed absent", "[firmware][app]") {
+  const std::vector<std::uint8_t> p = v1_payload(77, -4000);
+  std::uint8_t frame[telemetry_frame_max];
+  const std::size_t n = telemetry_frame(p.data(), p.size(), frame, sizeof frame);
+  REQUIRE(n == telemetry_payload_v1_bytes + 4);
+  telemetry_decoder d;
+  telemetry_decoder_init(&d);
+  const feed_result r = feed(d, frame, n);
+  REQUIRE(r.records == 1);
+  CHECK(r.bad == 0);
+  CHECK(r.last.version == 1);
+  CHECK(r.last.ecu_state == 2);
+  CHECK(r.last.action == 4);
+  CHECK(r.last.source == 1);
+  CHECK(r.last.step == 77);
+  CHECK(r.last.uptime_ms == 1234);
+  CHECK(r.last.position_mm == -4000);
+  CHECK(r.last.heading_mrad == -10);
+  CHECK(r.last.wheel_angle_cdeg == 10000);
+  CHECK(r.last.revolutions == 3);
+  CHECK(r.last.overrides == 9);
+  CHECK(r.last.leds == 0);
+  CHECK(r.last.speed_mmps == 0);
+  CHECK(d.records == 1);
+}
+
+TEST_CASE("telemetry decoder counts each kind of bad frame", "[firmware][app]") {
+  telemetry_record rec{};
+  rec.step = 5;
+  rec.speed_mmps = 1000;
+  std::uint8_t good[telemetry_frame_max];
+  const std::size_t n = telemetry_encode(&rec, good, sizeof good);
+  REQUIRE(n == telemetry_frame_max);
+  telemetry_decoder d;
+  telemetry_decoder_init(&d);
+
+  SECTION("a version 99 payload of the right length with a good CRC is a version error") {
+    std::uint8_t p[telemetry_payload_bytes] = {99, 1, 2, 3};
+    std::uint8_t frame[telemetry_frame_max];
+    const std::size_t m = telemetry_frame(p, sizeof p, frame, sizeof frame);
+    REQUIRE(m == telemetry_frame_max);
+    CHECK(feed(d, frame, m).bad == 1);
+    CHECK(d.bad_format == 1);
+    CHECK(d.bad_version == 1);
+    CHECK(d.bad_crc == 0);
+    CHECK(d.last_error == telemetry_error_version);
+  }
+  SECTION("a version 1 byte on a version 2 length is a version error") {
+    std::uint8_t p[telemetry_payload_bytes] = {1};
+    std::uint8_t frame[telemetry_frame_max];
+    const std::size_t m = telemetry_frame(p, sizeof p, frame, sizeof frame);
+    CHECK(feed(d, frame, m).bad == 1);
+    CHECK(d.bad_version == 1);
+  }
+  SECTION("a payload of another length is a length error") {
+    std::uint8_t p[20] = {2};
+    std::uint8_t frame[telemetry_frame_max];
+    const std::size_t m = telemetry_frame(p, sizeof p, frame, sizeof frame);
+    CHECK(feed(d, frame, m).bad == 1);
+    CHECK(d.bad_length == 1);
+    CHECK(d.bad_format == 1);
+  }
+  SECTION("two frames without the delimiter between them overflow as one length error") {
+    std::vector<std::uint8_t> run(good, good + n - 1);  // the first delimiter lost
+    run.insert(run.end(), good, good + n);
+    const feed_result r = feed(d, run.data(), run.size());
+    CHECK(r.records == 0);
+    CHECK(r.bad == 1);
+    CHECK(d.bad_length == 1);
+    CHECK(d.last_error == telemetry_error_length);
+    CHECK(feed(d, good, n).records == 1);  // and the next one decodes
+    CHECK(d.last_error == telemetry_error_none);
+  }
+  SECTION("a COBS block that runs past the frame is a COBS error") {
+    const std::uint8_t bad[] = {0x09, 0x11, 0x22, 0x00};
+    CHECK(feed(d, bad, sizeof bad).bad == 1);
+    CHECK(d.bad_cobs == 1);
+    CHECK(d.bad_format == 1);
+  }
+  SECTION("a flipped bit in a payload byte is a CRC error") {
+    std::uint8_t bad[telemetry_frame_max];
+    std::copy(good, good + n, bad);
+    // The step (5) is the first non-zero payload byte after the version and the zero fields: its
+    // encoded byte is the 5 in the frame; a flip to 4 keeps it non-zero.
+    auto* at = std::find(bad + 2, bad + n, std::uint8_t{5});
+    REQUIRE(at != bad + n);
+    *at ^= 0x01;
+    CHECK(feed(d, bad, n).bad == 1);
+    CHECK(d.bad_crc == 1);
+    CHECK(d.bad_format == 0);
+    CHECK(d.last_error == telemetry_error_crc);
+  }
+  SECTION("payloads the framing cannot take are refused") {
+    std::uint8_t p[telemetry_payload_bytes + 1] = {};
+    std::uint8_t frame[telemetry_frame_max + 1];
+    CHECK(telemetry_frame(p, sizeof p, frame, sizeof frame) == 0);
+    CHECK(telemetry_frame(p, 0, frame, sizeof frame) == 0);
+    CHECK(telemetry_frame(p, 10, frame, 13) == 0);
+    CHECK(telemetry_frame(p, 10, frame, 14) == 14);
   }
 }

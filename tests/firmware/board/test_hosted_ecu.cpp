@@ -116,7 +116,19 @@ TEST_CASE("hosted ecu sends a telemetry record on each wheel revolution", "[firm
     CHECK(std::abs(recs[i].position_mm - static_cast<std::int32_t>(static_cast<double>(i + 1) * 1947.787)) <
           5);
     CHECK(recs[i].wheel_angle_cdeg < 100);  // just after the index line
+    CHECK(recs[i].version == fw::telemetry_version);
+    // Speed from the velocity capture: 4 rev/s are 4096 ticks/s, 40.96 per 10 ms period, so a period
+    // holds 40 or 41 ticks: 4000 or 4100 ticks/s, 7608 or 7798 mm/s (exactly 7791).
+    CHECK(recs[i].speed_mmps >= 7608);
+    CHECK(recs[i].speed_mmps <= 7798);
+    // The LEDs the board shows: waiting for the host (bit 3), not driving, no fault.
+    CHECK((recs[i].leds & 0x7F) == 0x08);
   }
+  // The alive blink (bit 7, 1 Hz) is on in some records and off in others (one every 250 ms).
+  int blink_on = 0;
+  for (const auto& rr : recs) blink_on += (rr.leds & 0x80) != 0;
+  CHECK(blink_on > 0);
+  CHECK(blink_on < static_cast<int>(recs.size()));
   // Heading: 0.1 rad/s for about 2 s.
   CHECK(std::abs(recs.back().heading_mrad - 200) < 15);
   CHECK(recs.back().uptime_ms > recs.front().uptime_ms);
