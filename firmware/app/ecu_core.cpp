@@ -87,15 +87,21 @@ void enter_fail_safe(ecu_core* e) {
   }
 }
 
-// Controlled braking in lane: the fail-safe command, from the last known ego state. Steer against the
-// lateral offset (0.001 of the half width) and the heading error (0.002 rad): 0.3 per full offset and
-// 1 per radian, at most 0.2 of full lock, so the car stays in its lane while it slows down.
-void fail_safe_controls(const ecu_core* e, int16_t* steer, int16_t* throttle, int16_t* brake) {
+// Controlled braking in lane: the fail-safe command, from the last known ego state. The lateral offset
+// is measured from the road's centre, not the lane's, so the law holds the offset the car had when the
+// fail-safe began (its lane) instead of steering to 0 (the road centre, across the lanes): steer
+// against the drift from there (0.001 of the half width) and the heading error (0.002 rad), 0.3 per
+// full offset and 1 per radian, at most 0.2 of full lock, while it slows down.
+void fail_safe_controls(ecu_core* e, int16_t* steer, int16_t* throttle, int16_t* brake) {
   int32_t s = 0;
   if (e->have_last) {
     const int32_t lat = e->last.ego.lateral_offset;
+    if (!e->fail_safe_held) {
+      e->fail_safe_lateral = lat;
+      e->fail_safe_held = true;
+    }
     const int32_t heading_mrad = e->last.ego.heading_error * 2;
-    s = -(lat * 3 / 10 + heading_mrad);
+    s = -((lat - e->fail_safe_lateral) * 3 / 10 + heading_mrad);
   }
   *steer = clamp16(s, -200, 200);
   *throttle = 0;
@@ -162,6 +168,7 @@ void run_step(ecu_core* e, uint32_t now_ms) {
     r.reasons = d.reasons;
     r.source = d.reasons ? actuation_source::safety_override : actuation_source::policy;
     e->state = d.reasons ? ecu_state::safety_override : ecu_state::running;
+    e->fail_safe_held = false;  // the next fail-safe holds the lane the car is in then
     ecu_action_controls(&e->config.actions, r.applied_action, &r.steer_milli, &r.throttle_milli,
                         &r.brake_milli);
   } else {

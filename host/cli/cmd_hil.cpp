@@ -42,7 +42,8 @@ namespace hil = cpsdrive::host::hil;
 struct hil_options {
   std::string bus = "vcan";
   std::string interface = "vcan0";
-  std::string ecu;  // default: cpsdrive-ecu beside this program
+  std::string ecu_interface;  // default: the host's (one bus); another one behind a gateway (cangw)
+  std::string ecu;            // default: cpsdrive-ecu beside this program
   std::string weights = CPSDRIVE_SOURCE_DIR "/host/weights/default16.img";
   int episodes = 1;
   std::uint64_t seed_base = 5000;
@@ -63,7 +64,7 @@ struct hil_options {
   bool no_uml = false;
   bool inside_uml = false;
   int uml_timeout = 900;
-  std::uint64_t kill_ecu_at = 0;   // 0 = never (steps count from 1 here)
+  std::uint64_t kill_ecu_at = 0;  // 0 = never (steps count from 1 here)
   std::uint64_t reset_ecu_at = 0;
   int startup_timeout_ms = 10000;
   std::vector<std::string> argv;  // this command's own arguments, for the UML re-run
@@ -78,7 +79,8 @@ nlohmann::json latency_json(const hil::latency_summary& s, const std::string& pr
 }
 
 const char* ecu_state_name(int s) {
-  static const char* const names[] = {"BOOT", "WAIT_HOST", "RUNNING", "SAFETY_OVERRIDE", "FAIL_SAFE", "FAULT"};
+  static const char* const names[] = {"BOOT",      "WAIT_HOST", "RUNNING", "SAFETY_OVERRIDE",
+                                      "FAIL_SAFE", "FAULT"};
   return s >= 0 && s < 6 ? names[s] : "unknown";
 }
 
@@ -86,23 +88,28 @@ void write_actions_csv(const std::string& path, const std::vector<hil::step_reco
   std::ostringstream out;
   out << "step,answered,policy_action,source,steer_milli,throttle_milli,brake_milli\n";
   for (const hil::step_record& r : records) {
-    out << r.step << ',' << (r.answered ? 1 : 0) << ',' << r.policy_action << ',' << r.source << ',' << r.steer_milli
-        << ',' << r.throttle_milli << ',' << r.brake_milli << '\n';
+    out << r.step << ',' << (r.answered ? 1 : 0) << ',' << r.policy_action << ',' << r.source << ','
+        << r.steer_milli << ',' << r.throttle_milli << ',' << r.brake_milli << '\n';
   }
   base::write_file_atomically(path, out.str(), "actions CSV");
 }
 
 int run_hil(hil_options& o) {
   const bool vcan = o.bus == "vcan";
-  if (!vcan && (o.kill_ecu_at != 0)) throw usage_error("--kill-ecu-at-step: needs --bus vcan (the ECU is a process there)");
+  if (!vcan && (o.kill_ecu_at != 0))
+    throw usage_error("--kill-ecu-at-step: needs --bus vcan (the ECU is a process there)");
   if (o.max_steps < 1) throw usage_error("--max-steps: must be at least 1");
   if (vcan) {
-    if (const auto problem = can_interface_problem(o.interface)) {
+    if (o.ecu_interface.empty()) o.ecu_interface = o.interface;
+    std::optional<std::string> problem = can_interface_problem(o.interface);
+    if (!problem && o.ecu_interface != o.interface) problem = can_interface_problem(o.ecu_interface);
+    if (problem) {
       if (o.no_uml || o.inside_uml) {
         std::cerr << "hil: " << *problem << (o.inside_uml ? "" : " (and --no-uml was given)") << std::endl;
         return exit_failure;
       }
-      return rerun_in_uml("hil", o.argv, o.uml_timeout, o.quiet, *problem);
+      return rerun_in_uml("hil", o.argv, o.uml_timeout, o.quiet, *problem,
+                          o.ecu_interface != o.interface ? 2 : 1);
     }
   }
   // The weights are checked here too, so a bad file is named before anything starts.
@@ -114,7 +121,7 @@ int run_hil(hil_options& o) {
   if (vcan) {
     link = std::make_unique<hil::socketcan_link>(o.interface);
     const std::string program = o.ecu.empty() ? program_directory() + "/cpsdrive-ecu" : o.ecu;
-    std::vector<std::string> args{"--interface", o.interface, "--weights", o.weights};
+    std::vector<std::string> args{"--interface", o.ecu_interface, "--weights", o.weights};
     if (!o.uart_log.empty()) args.insert(args.end(), {"--uart-log", o.uart_log});
     if (!o.ecu_stats.empty()) {
       std::error_code ec;
@@ -141,8 +148,8 @@ int run_hil(hil_options& o) {
   so.log_interface = vcan ? o.interface : "inproc";
   hil::hil_session session(*link, so, o.log.empty() ? nullptr : &bus_log);
   if (!session.wait_for_ecu(std::chrono::milliseconds(o.startup_timeout_ms))) {
-    std::cerr << "hil: the ECU did not come up on " << link->name() << " within " << o.startup_timeout_ms << " ms"
-              << std::endl;
+    std::cerr << "hil: the ECU did not come up on " << link->name() << " within " << o.startup_timeout_ms
+              << " ms" << std::endl;
     return exit_failure;
   }
 
@@ -169,7 +176,8 @@ int run_hil(hil_options& o) {
       if (child) child->press_reset();
       if (inproc != nullptr) inproc->ecu().press_reset_switch();
     }
-    if (!o.quiet && global_step % 250 == 0) progress.update(static_cast<std::int64_t>(global_step), total_steps);
+    if (!o.quiet && global_step % 250 == 0)
+      progress.update(static_cast<std::int64_t>(global_step), total_steps);
     return session.step(env);
   };
   sim::evaluation_result all;
@@ -197,7 +205,8 @@ int run_hil(hil_options& o) {
       try {
         ecu_json = nlohmann::json::parse(in);
       } catch (const nlohmann::json::exception& e) {
-        std::cerr << "hil: the ECU's figures '" << o.ecu_stats << "' are unreadable: " << e.what() << std::endl;
+        std::cerr << "hil: the ECU's figures '" << o.ecu_stats << "' are unreadable: " << e.what()
+                  << std::endl;
       }
     }
   }
@@ -221,9 +230,13 @@ int run_hil(hil_options& o) {
   j["activation_period_p99_us"] = act.p99_us;
   j["bus_load"] = session.bus_load();
   if (inproc != nullptr) j["bus_load_medium"] = inproc->medium().load;
-  j["e2e_errors"] = {{"wrong_crc", f.e2e_wrong_crc}, {"repeated", f.e2e_repeated},
-                     {"wrong_sequence", f.e2e_wrong_sequence}, {"some_lost", f.e2e_some_lost},
-                     {"wrong_dlc", f.wrong_dlc}, {"bad_value", f.bad_value}, {"unknown_id", f.unknown_id},
+  j["e2e_errors"] = {{"wrong_crc", f.e2e_wrong_crc},
+                     {"repeated", f.e2e_repeated},
+                     {"wrong_sequence", f.e2e_wrong_sequence},
+                     {"some_lost", f.e2e_some_lost},
+                     {"wrong_dlc", f.wrong_dlc},
+                     {"bad_value", f.bad_value},
+                     {"unknown_id", f.unknown_id},
                      {"foreign_host_frames", f.foreign_host_frames}};
   j["overrides"] = f.by_source[1];
   j["fail_safe_answers"] = f.by_source[2];
@@ -242,7 +255,8 @@ int run_hil(hil_options& o) {
   j["total_reward"] = a.total_reward.mean;
   j["timesteps"] = a.timesteps.mean;
   nlohmann::json ends = nlohmann::json::array();
-  for (const sim::evaluated_episode& e : all.episodes) ends.push_back({{"seed", e.seed}, {"end", e.end}, {"conditions", e.conditions}});
+  for (const sim::evaluated_episode& e : all.episodes)
+    ends.push_back({{"seed", e.seed}, {"end", e.end}, {"conditions", e.conditions}});
   j["episode_ends"] = ends;
   j["wall_seconds"] = wall_s;
   j["steps_per_second"] = wall_s > 0 ? static_cast<double>(f.steps) / wall_s : 0.0;
@@ -251,9 +265,12 @@ int run_hil(hil_options& o) {
   if (inproc != nullptr) {
     const host::ecu::ecu_node& n = inproc->ecu();
     const fw::ecu_app& app = n.app();
-    ecu_json = {{"steps", app.core.stats.steps}, {"actuations", app.core.stats.actuations},
-                {"boots", n.boots()}, {"overrides", app.core.safety.stats.overrides},
-                {"telemetry_records", app.stats.telemetry_records}, {"uart_bytes", inproc->uart().size()}};
+    ecu_json = {{"steps", app.core.stats.steps},
+                {"actuations", app.core.stats.actuations},
+                {"boots", app.stats.boots},
+                {"overrides", app.core.safety.stats.overrides},
+                {"telemetry_records", app.stats.telemetry_records},
+                {"uart_bytes", inproc->uart().size()}};
     if (!o.uart_log.empty()) {
       const std::vector<std::uint8_t>& u = inproc->uart();
       base::write_file_atomically(o.uart_log, std::string(u.begin(), u.end()), "UART log");
@@ -266,19 +283,22 @@ int run_hil(hil_options& o) {
   if (o.json) {
     print_json(j);
   } else {
-    std::cout << "HIL run on " << j["bus"].get<std::string>() << ": " << f.steps << " control steps, " << a.episodes
-              << " episode(s), " << f.deadline_misses << " deadline misses (deadline " << o.deadline_ms << " ms)\n"
-              << "  sensor-to-actuation latency p50 " << lat.p50_us << " us, p99 " << lat.p99_us << " us, max "
-              << lat.max_us << " us; activation period mean " << act.mean_us << " us\n"
+    std::cout << "HIL run on " << j["bus"].get<std::string>() << ": " << f.steps << " control steps, "
+              << a.episodes << " episode(s), " << f.deadline_misses << " deadline misses (deadline "
+              << o.deadline_ms << " ms)\n"
+              << "  sensor-to-actuation latency p50 " << lat.p50_us << " us, p99 " << lat.p99_us
+              << " us, max " << lat.max_us << " us; activation period mean " << act.mean_us << " us\n"
               << "  bus load " << 100.0 * session.bus_load() << " % of 500 kbit/s at 50 Hz; availability "
               << 100.0 * session.availability() << " %, downtime " << j["downtime_s"].get<double>() << " s\n"
               << "  E2E errors: " << j["e2e_errors"].dump() << "\n"
-              << "  safety overrides " << f.by_source[1] << ", ECU fail-safe answers " << f.by_source[2] << "\n"
-              << "  collision rate " << a.collision_rate << ", behaviour similarity " << a.behaviour_similarity.mean
-              << ", distance " << a.distance_m.mean << " m, speed ratio " << a.speed_ratio.mean << ", total reward "
-              << a.total_reward.mean << ", timesteps " << a.timesteps.mean << "\n"
-              << "  " << static_cast<int>(j["steps_per_second"].get<double>()) << " steps/s; bus log " << o.log
-              << std::endl;
+              << "  safety overrides " << f.by_source[1] << ", ECU fail-safe answers " << f.by_source[2]
+              << "\n"
+              << "  collision rate " << a.collision_rate << ", behaviour similarity "
+              << a.behaviour_similarity.mean << ", distance " << a.distance_m.mean << " m, speed ratio "
+              << a.speed_ratio.mean << ", total reward " << a.total_reward.mean << ", timesteps "
+              << a.timesteps.mean << "\n"
+              << "  " << static_cast<int>(j["steps_per_second"].get<double>()) << " steps/s; bus log "
+              << o.log << std::endl;
   }
   return exit_ok;
 }
@@ -287,13 +307,17 @@ command_runner setup_hil(CLI::App& app) {
   auto o = std::make_shared<hil_options>();
   option_set opts(app);
   opts.footer(
-      "Runs the DDQN ECU in the loop: the simulator and CAN gateway here, the firmware on the emulated board in\n"
+      "Runs the DDQN ECU in the loop: the simulator and CAN gateway here, the firmware on the emulated board "
+      "in\n"
       "cpsdrive-ecu, over SocketCAN (inside User-Mode Linux where this kernel has no CAN). See docs/hil.md.");
   opts.choice("--bus", o->bus, {"vcan", "inproc"}, "BUS",
               "vcan: two processes over SocketCAN; inproc: the ECU in this process on the in-process bus");
   opts.text("--interface", o->interface, "IF", "SocketCAN interface");
+  opts.text("--ecu-interface", o->ecu_interface, "IF",
+            "the ECU's interface when it sits behind a gateway (cangw); default: --interface");
   opts.text("--ecu", o->ecu, "PATH", "the cpsdrive-ecu program (default: beside cpsdrive)");
-  opts.text("--weights", o->weights, "FILE", "the accelerator's weight image (default: the committed default16.img)");
+  opts.text("--weights", o->weights, "FILE",
+            "the accelerator's weight image (default: the committed default16.img)");
   opts.integer("--episodes", o->episodes, 1, 100000, "N", "episodes per weather");
   opts.whole_number("--seed-base", o->seed_base, "N", "first episode seed");
   weather_list_option(opts, o->weather);
@@ -301,21 +325,27 @@ command_runner setup_hil(CLI::App& app) {
   opts.integer("--traffic", o->traffic, 0, 64, "N", "traffic cars");
   opts.real("--cut-ins", o->cut_ins, 0.0, 60.0, "PER_MIN", "sudden lane changes per traffic car per minute");
   opts.integer("--max-steps", o->max_steps, 1, 10'000'000, "N", "episode length limit in 20 ms steps");
-  opts.real("--deadline-ms", o->deadline_ms, 0.1, 1000.0, "MS", "per step: SENSOR frames out to ACTUATION in");
+  opts.real("--deadline-ms", o->deadline_ms, 0.1, 1000.0, "MS",
+            "per step: SENSOR frames out to ACTUATION in");
   opts.flag("--realtime", o->realtime, "pace the steps at 50 Hz of wall time, as a car would");
   opts.text("--log", o->log, "FILE", "the bus traffic as a candump -L log (default hil-bus.log)");
   opts.text("--uart-log", o->uart_log, "FILE", "the ECU's UART byte stream (default hil-uart.log)");
-  opts.text("--ecu-stats", o->ecu_stats, "FILE", "where cpsdrive-ecu writes its figures (default hil-ecu.json)");
+  opts.text("--ecu-stats", o->ecu_stats, "FILE",
+            "where cpsdrive-ecu writes its figures (default hil-ecu.json)");
   opts.text("--actions-csv", o->actions_csv, "FILE", "one row per step: the ECU's decision (atomically)");
   opts.text("--json-file", o->json_file, "FILE", "the report as JSON, written atomically");
   opts.flag("--json", o->json, "print the report as one JSON object on stdout");
   opts.flag("--quiet", o->quiet, "no progress lines");
-  opts.flag("--no-uml", o->no_uml, "fail instead of running inside User-Mode Linux when the kernel has no CAN");
+  opts.flag("--no-uml", o->no_uml,
+            "fail instead of running inside User-Mode Linux when the kernel has no CAN");
   opts.flag("--inside-uml", o->inside_uml, "(set by the UML re-run itself)");
   opts.integer("--uml-timeout", o->uml_timeout, 10, 86400, "S", "wall time for the UML run");
-  opts.whole_number("--kill-ecu-at-step", o->kill_ecu_at, "N", "fault test: SIGKILL the ECU before step N (1-based)");
-  opts.whole_number("--reset-ecu-at-step", o->reset_ecu_at, "N", "fault test: press the ECU's reset switch before step N");
-  opts.integer("--startup-timeout-ms", o->startup_timeout_ms, 100, 600000, "MS", "how long to wait for the ECU");
+  opts.whole_number("--kill-ecu-at-step", o->kill_ecu_at, "N",
+                    "fault test: SIGKILL the ECU before step N (1-based)");
+  opts.whole_number("--reset-ecu-at-step", o->reset_ecu_at, "N",
+                    "fault test: press the ECU's reset switch before step N");
+  opts.integer("--startup-timeout-ms", o->startup_timeout_ms, 100, 600000, "MS",
+               "how long to wait for the ECU");
   return [o] {
     o->argv = own_arguments("hil");
     return run_hil(*o);
@@ -323,7 +353,9 @@ command_runner setup_hil(CLI::App& app) {
 }
 
 const command_registration registration{
-    {"hil", "the hardware-in-the-loop run: host and ECU over SocketCAN (vcan, in UML if needed) or in-process", setup_hil}};
+    {"hil",
+     "the hardware-in-the-loop run: host and ECU over SocketCAN (vcan, in UML if needed) or in-process",
+     setup_hil}};
 
 }  // namespace
 }  // namespace cpsdrive::cli

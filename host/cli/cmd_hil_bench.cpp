@@ -55,10 +55,12 @@ block run_raw(const bench_options& o) {
 }
 
 block run_hil_block(const bench_options& o, int index) {
-  const std::string report = "hil-bench-" + std::to_string(::getpid()) + "-" + std::to_string(index) + ".json";
-  const std::string cmd = "'" + program_directory() + "/cpsdrive' hil --inside-uml --quiet --interface '" + o.interface +
-                          "' --max-steps " + std::to_string(o.steps) + " --json-file " + report +
-                          " --log hil-bench-bus.log --uart-log hil-bench-uart.log --ecu-stats hil-bench-ecu.json > /dev/null";
+  const std::string report =
+      "hil-bench-" + std::to_string(::getpid()) + "-" + std::to_string(index) + ".json";
+  const std::string cmd =
+      "'" + program_directory() + "/cpsdrive' hil --inside-uml --quiet --interface '" + o.interface +
+      "' --max-steps " + std::to_string(o.steps) + " --json-file " + report +
+      " --log hil-bench-bus.log --uart-log hil-bench-uart.log --ecu-stats hil-bench-ecu.json > /dev/null";
   const int rc = std::system(cmd.c_str());
   std::ifstream in(report);
   if (rc != 0 || !in) throw std::runtime_error("the HIL block failed (" + cmd + ")");
@@ -91,7 +93,9 @@ int run_bench(bench_options& o) {
   int hil_index = 0;
   for (int p = 0; p < o.pairs; ++p) {
     for (const char* kind : {"raw", "hil", "hil", "raw"}) {
-      if (!o.quiet) std::cerr << "hil-bench: block " << blocks.size() + 1 << "/" << 4 * o.pairs << " (" << kind << ")" << std::endl;
+      if (!o.quiet)
+        std::cerr << "hil-bench: block " << blocks.size() + 1 << "/" << 4 * o.pairs << " (" << kind << ")"
+                  << std::endl;
       blocks.push_back(std::string(kind) == "raw" ? run_raw(o) : run_hil_block(o, hil_index++));
     }
   }
@@ -105,8 +109,12 @@ int run_bench(bench_options& o) {
     (b.kind == "raw" ? raw_p99 : hil_p99).push_back(b.latency.p99_us);
     (b.kind == "raw" ? raw_rate : hil_rate).push_back(b.per_second);
     misses += b.misses;
-    arr.push_back({{"kind", b.kind}, {"p50_us", b.latency.p50_us}, {"p99_us", b.latency.p99_us},
-                   {"max_us", b.latency.max_us}, {"mean_us", b.latency.mean_us}, {"per_second", b.per_second},
+    arr.push_back({{"kind", b.kind},
+                   {"p50_us", b.latency.p50_us},
+                   {"p99_us", b.latency.p99_us},
+                   {"max_us", b.latency.max_us},
+                   {"mean_us", b.latency.mean_us},
+                   {"per_second", b.per_second},
                    {"deadline_misses", b.misses}});
   }
   const double ratio = median(raw_p50) > 0 ? median(hil_p50) / median(raw_p50) : 0.0;
@@ -132,8 +140,8 @@ int run_bench(bench_options& o) {
     }
     std::printf("HIL step p50 %.1f us vs raw step ping-pong p50 %.1f us: ratio %.2f (goal <= %.2f): %s\n",
                 median(hil_p50), median(raw_p50), ratio, o.max_ratio, ratio <= o.max_ratio ? "PASS" : "FAIL");
-    std::printf("HIL steps/s %.0f, raw round trips/s %.0f, deadline misses %llu\n", median(hil_rate), median(raw_rate),
-                static_cast<unsigned long long>(misses));
+    std::printf("HIL steps/s %.0f, raw round trips/s %.0f, deadline misses %llu\n", median(hil_rate),
+                median(raw_rate), static_cast<unsigned long long>(misses));
   }
   return ratio <= o.max_ratio ? exit_ok : exit_failure;
 }
@@ -150,7 +158,8 @@ command_runner setup_hil_bench(CLI::App& app) {
   opts.flag("--json", o->json, "print the figures as one JSON object");
   opts.text("--json-file", o->json_file, "FILE", "the figures as JSON, written atomically");
   opts.flag("--quiet", o->quiet, "no progress lines");
-  opts.flag("--no-uml", o->no_uml, "fail instead of running inside User-Mode Linux when the kernel has no CAN");
+  opts.flag("--no-uml", o->no_uml,
+            "fail instead of running inside User-Mode Linux when the kernel has no CAN");
   opts.flag("--inside-uml", o->inside_uml, "(set by the UML re-run itself)");
   opts.integer("--uml-timeout", o->uml_timeout, 10, 86400, "S", "wall time for the UML run");
   return [o] {
@@ -160,7 +169,8 @@ command_runner setup_hil_bench(CLI::App& app) {
 }
 
 const command_registration registration{
-    {"hil-bench", "HIL step latency and steps/s against a raw vcan ping-pong of the same shape", setup_hil_bench}};
+    {"hil-bench", "HIL step latency and steps/s against a raw vcan ping-pong of the same shape",
+     setup_hil_bench}};
 
 }  // namespace
 }  // namespace cpsdrive::cli

@@ -73,15 +73,17 @@ std::string program_directory() {
   return ec ? std::string(".") : exe.parent_path().string();
 }
 
-int rerun_in_uml(const std::string& subcommand, const std::vector<std::string>& args, int timeout_s, bool quiet,
-                 const std::string& why) {
+int rerun_in_uml(const std::string& subcommand, const std::vector<std::string>& args, int timeout_s,
+                 bool quiet, const std::string& why, int vcans) {
   const std::string runner = CPSDRIVE_SOURCE_DIR "/scripts/uml/run-in-uml.sh";
   if (!quiet) {
-    std::cerr << subcommand << ": " << why << "\n" << subcommand
-              << ": running inside User-Mode Linux with vcan0 (scripts/uml/run-in-uml.sh)" << std::endl;
+    std::cerr << subcommand << ": " << why << "\n"
+              << subcommand << ": running inside User-Mode Linux with vcan0.. (scripts/uml/run-in-uml.sh)"
+              << std::endl;
   }
-  std::string cmd = shell_quoted(runner) + " --timeout " + std::to_string(timeout_s) + " --vcan 1 -- " +
-                    shell_quoted(program_directory() + "/cpsdrive") + " " + subcommand + " --inside-uml";
+  std::string cmd = shell_quoted(runner) + " --timeout " + std::to_string(timeout_s) + " --vcan " +
+                    std::to_string(vcans) + " -- " + shell_quoted(program_directory() + "/cpsdrive") + " " +
+                    subcommand + " --inside-uml";
   for (const std::string& a : args) {
     cmd.push_back(' ');
     cmd.append(shell_quoted(a));

@@ -17,7 +17,7 @@ std::vector<std::string> own_arguments(const std::string& subcommand);
 // The directory of the running program (cpsdrive-ecu is built beside it).
 std::string program_directory();
 // Runs `cpsdrive <subcommand> --inside-uml <args>` in a UML guest with one vcan; its exit status.
-int rerun_in_uml(const std::string& subcommand, const std::vector<std::string>& args, int timeout_s, bool quiet,
-                 const std::string& why);
+int rerun_in_uml(const std::string& subcommand, const std::vector<std::string>& args, int timeout_s,
+                 bool quiet, const std::string& why, int vcans = 1);
 
 }  // namespace cpsdrive::cli

@@ -18,7 +18,7 @@ namespace {
 
 constexpr std::int64_t ns_per_cycle = 1'000'000'000LL / cpsdrive::fw::board::cpu_hz;
 constexpr board::cycles slice = 20 * cpsdrive::fw::board::cpu_hz / 1'000'000;  // 20 us
-constexpr int max_slices_ahead = 50;                                             // 1 ms
+constexpr int max_slices_ahead = 50;                                           // 1 ms
 constexpr std::chrono::microseconds idle_wait{1000};
 
 std::chrono::nanoseconds realtime_now() {
@@ -28,7 +28,8 @@ std::chrono::nanoseconds realtime_now() {
 }
 
 const char* state_name(int s) {
-  static const char* const names[] = {"BOOT", "WAIT_HOST", "RUNNING", "SAFETY_OVERRIDE", "FAIL_SAFE", "FAULT"};
+  static const char* const names[] = {"BOOT",      "WAIT_HOST", "RUNNING", "SAFETY_OVERRIDE",
+                                      "FAIL_SAFE", "FAULT"};
   return s >= 0 && s < 6 ? names[s] : "?";
 }
 
@@ -50,9 +51,10 @@ struct socket_wire final : board::can_wire {
 
 void print_status(const host::ecu::ecu_node& node, const process_figures& fig) {
   const fw::ecu_app& a = node.app();
-  std::cerr << "cpsdrive-ecu: state " << state_name(static_cast<int>(a.core.state)) << ", steps " << a.core.stats.steps
-            << ", actuations " << a.core.stats.actuations << ", overrides " << a.core.safety.stats.overrides
-            << ", frames in/out " << fig.frames_in << "/" << fig.frames_out << ", boots " << node.boots() << std::endl;
+  std::cerr << "cpsdrive-ecu: state " << state_name(static_cast<int>(a.core.state)) << ", steps "
+            << a.core.stats.steps << ", actuations " << a.core.stats.actuations << ", overrides "
+            << a.core.safety.stats.overrides << ", frames in/out " << fig.frames_in << "/" << fig.frames_out
+            << ", boots " << a.stats.boots << std::endl;
 }
 
 // The application's counters since its last (re)start, added to the run's.
@@ -78,8 +80,8 @@ void add_application_counts(const host::ecu::ecu_node& node, process_figures& fi
 
 }  // namespace
 
-process_figures run_ecu_process(const process_options& options, uart_outputs& uart, process_controls& controls,
-                                const std::atomic<bool>& verbose_status) {
+process_figures run_ecu_process(const process_options& options, uart_outputs& uart,
+                                process_controls& controls, const std::atomic<bool>& verbose_status) {
   boost::asio::io_context io;
   host::can::socketcan_options so;
   so.interface = options.interface;
@@ -137,7 +139,8 @@ process_figures run_ecu_process(const process_options& options, uart_outputs& ua
   if (node.take_uart(uart_bytes) > 0) uart.write(uart_bytes);
 
   add_application_counts(node, fig);
-  fig.boots = node.boots();
+  fig.boots = node.app().stats.boots;  // application starts: power-on, reset switch
+  fig.board_boots = node.boots();      // power-on and watchdog resets
   fig.reset_presses = node.stats().reset_presses;
   fig.uart_bytes = uart.bytes();
   fig.pty_dropped = uart.pty_dropped();

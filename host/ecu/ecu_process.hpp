@@ -34,7 +34,7 @@ struct process_controls {
 
 struct process_figures {
   std::uint64_t frames_in = 0, frames_out = 0, send_errors = 0;
-  std::uint64_t boots = 0, reset_presses = 0;
+  std::uint64_t boots = 0, board_boots = 0, reset_presses = 0;
   std::uint64_t steps = 0, actuations = 0, deadline_misses = 0, fail_safe_entries = 0, recoveries = 0;
   std::uint64_t e2e_crc = 0, e2e_repeated = 0, e2e_sequence = 0, e2e_some_lost = 0, decode_errors = 0;
   std::uint64_t incomplete_steps = 0, host_heartbeats = 0, overrides = 0;
@@ -45,7 +45,7 @@ struct process_figures {
 };
 
 // Runs until controls.stop; throws std::system_error when the interface cannot be opened.
-process_figures run_ecu_process(const process_options& options, uart_outputs& uart, process_controls& controls,
-                                const std::atomic<bool>& verbose_status);
+process_figures run_ecu_process(const process_options& options, uart_outputs& uart,
+                                process_controls& controls, const std::atomic<bool>& verbose_status);
 
 }  // namespace cpsdrive::ecu_app

@@ -50,7 +50,8 @@ void install_signals() {
 void command_thread(ecu_app::process_controls& controls) {
   std::string line;
   while (std::getline(std::cin, line)) {
-    line.erase(std::remove_if(line.begin(), line.end(), [](unsigned char c) { return std::isspace(c); }), line.end());
+    line.erase(std::remove_if(line.begin(), line.end(), [](unsigned char c) { return std::isspace(c); }),
+               line.end());
     if (line == "reset") {
       controls.reset_requests.fetch_add(1);
     } else if (line == "status") {
@@ -79,18 +80,16 @@ nlohmann::json figures_json(const ecu_app::process_figures& f, const std::string
   j["frames_out"] = f.frames_out;
   j["send_errors"] = f.send_errors;
   j["boots"] = f.boots;
+  j["board_boots"] = f.board_boots;
   j["reset_presses"] = f.reset_presses;
   j["steps"] = f.steps;
   j["actuations"] = f.actuations;
   j["deadline_misses"] = f.deadline_misses;
   j["fail_safe_entries"] = f.fail_safe_entries;
   j["recoveries"] = f.recoveries;
-  j["e2e"] = {{"wrong_crc", f.e2e_crc},
-              {"repeated", f.e2e_repeated},
-              {"wrong_sequence", f.e2e_sequence},
-              {"some_lost", f.e2e_some_lost},
-              {"decode_errors", f.decode_errors},
-              {"incomplete_steps", f.incomplete_steps}};
+  j["e2e"] = {{"wrong_crc", f.e2e_crc},           {"repeated", f.e2e_repeated},
+              {"wrong_sequence", f.e2e_sequence}, {"some_lost", f.e2e_some_lost},
+              {"decode_errors", f.decode_errors}, {"incomplete_steps", f.incomplete_steps}};
   j["host_heartbeats"] = f.host_heartbeats;
   j["overrides"] = f.overrides;
   j["telemetry_records"] = f.telemetry_records;
@@ -101,7 +100,8 @@ nlohmann::json figures_json(const ecu_app::process_figures& f, const std::string
   j["turnaround_p50_us"] = pct(0.5);
   j["turnaround_p99_us"] = pct(0.99);
   j["turnaround_max_us"] = t.empty() ? 0.0 : static_cast<double>(t.back()) / 1000.0;
-  static const char* const states[] = {"BOOT", "WAIT_HOST", "RUNNING", "SAFETY_OVERRIDE", "FAIL_SAFE", "FAULT"};
+  static const char* const states[] = {"BOOT",      "WAIT_HOST", "RUNNING", "SAFETY_OVERRIDE",
+                                       "FAIL_SAFE", "FAULT"};
   j["final_state"] = f.final_state >= 0 && f.final_state < 6 ? states[f.final_state] : "?";
   return j;
 }
@@ -117,7 +117,8 @@ int run(int argc, char** argv) {
   bool pty = false, commands = false;
   cli::option_set opts(app);
   opts.text("--interface", interface, "IF", "SocketCAN interface (vcan0 or a real one)");
-  opts.text("--weights", weights, "FILE", "the accelerator's weight image (default: the committed default16.img)");
+  opts.text("--weights", weights, "FILE",
+            "the accelerator's weight image (default: the committed default16.img)");
   opts.text("--uart-log", uart_log, "FILE", "write the UART's raw byte stream here (as it is sent)");
   opts.flag("--pty", pty, "offer the UART as a pseudo-terminal (its path is printed on stderr)");
   opts.text("--pty-link", pty_link, "PATH", "also a symlink to the pty at PATH (implies --pty)");
@@ -139,7 +140,8 @@ int run(int argc, char** argv) {
     if (!uart_log.empty()) uart.open_log(uart_log);
     if (pty || !pty_link.empty()) {
       const std::string path = uart.open_pty(pty_link);
-      std::cerr << "cpsdrive-ecu: UART on " << path << (pty_link.empty() ? "" : " (" + pty_link + ")") << std::endl;
+      std::cerr << "cpsdrive-ecu: UART on " << path << (pty_link.empty() ? "" : " (" + pty_link + ")")
+                << std::endl;
     }
     ecu_app::process_controls controls;
     g_controls = &controls;
@@ -152,7 +154,8 @@ int run(int argc, char** argv) {
     if (!stats_json.empty()) {
       base::write_file_atomically(stats_json, figures_json(fig, interface).dump(2) + "\n", "ECU figures");
     }
-    std::cerr << "cpsdrive-ecu: stopped after " << fig.seconds << " s, " << fig.steps << " steps" << std::endl;
+    std::cerr << "cpsdrive-ecu: stopped after " << fig.seconds << " s, " << fig.steps << " steps"
+              << std::endl;
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "cpsdrive-ecu: " << e.what() << std::endl;
@@ -162,4 +165,6 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return run(argc, argv); }
+int main(int argc, char** argv) {
+  return run(argc, argv);
+}

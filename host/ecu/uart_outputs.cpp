@@ -14,7 +14,9 @@
 namespace cpsdrive::ecu_app {
 namespace {
 
-std::string errno_text() { return std::strerror(errno); }
+std::string errno_text() {
+  return std::strerror(errno);
+}
 
 // Writes all of it (a log is a regular file: short writes only on signals or a full disk).
 bool write_all(int fd, const std::uint8_t* p, std::size_t n) {
@@ -59,7 +61,8 @@ std::string uart_outputs::open_pty(const std::string& link) {
   pty_slave_ = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC);
   if (pty_slave_ < 0) throw std::runtime_error("UART pty '" + path + "': " + errno_text());
   termios t{};
-  if (::tcgetattr(pty_slave_, &t) != 0) throw std::runtime_error("UART pty '" + path + "': tcgetattr: " + errno_text());
+  if (::tcgetattr(pty_slave_, &t) != 0)
+    throw std::runtime_error("UART pty '" + path + "': tcgetattr: " + errno_text());
   ::cfmakeraw(&t);
   ::cfsetispeed(&t, B115200);
   ::cfsetospeed(&t, B115200);

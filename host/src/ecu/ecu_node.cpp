@@ -32,17 +32,19 @@ std::vector<std::uint8_t> read_checked_weights(const std::filesystem::path& path
   }
   std::vector<std::int32_t> words(bytes.size() / 4);
   for (std::size_t i = 0; i < words.size(); ++i) {
-    const std::uint32_t w = static_cast<std::uint32_t>(bytes[4 * i]) | (std::uint32_t{bytes[4 * i + 1]} << 8) |
-                            (std::uint32_t{bytes[4 * i + 2]} << 16) | (std::uint32_t{bytes[4 * i + 3]} << 24);
+    const std::uint32_t w = static_cast<std::uint32_t>(bytes[4 * i]) |
+                            (std::uint32_t{bytes[4 * i + 1]} << 8) | (std::uint32_t{bytes[4 * i + 2]} << 16) |
+                            (std::uint32_t{bytes[4 * i + 3]} << 24);
     words[i] = static_cast<std::int32_t>(w);
   }
-  const std::uint32_t status = hls::check_weight_image<hls::top_config>(
-      words.data(), static_cast<std::uint32_t>(words.size()));
+  const std::uint32_t status =
+      hls::check_weight_image<hls::top_config>(words.data(), static_cast<std::uint32_t>(words.size()));
   if (status != hls::DDQN_ST_OK) {
     std::string why = hls::ddqn_status_name(status);
     if (status == hls::DDQN_ST_BAD_LAYOUT || status == hls::DDQN_ST_BAD_LENGTH) {
       why += " (not the network the board's accelerator is built for: " + std::to_string(hls::top_n_in) +
-             " inputs, " + std::to_string(hls::top_n_actions) + " actions; --network paper12 images do not fit)";
+             " inputs, " + std::to_string(hls::top_n_actions) +
+             " actions; --network paper12 images do not fit)";
     }
     throw std::runtime_error("weight image '" + path.string() + "' refused: " + why);
   }
@@ -58,9 +60,13 @@ ecu_node::ecu_node(std::vector<std::uint8_t> weights, board::can_wire& wire) {
   fw::message_rx_init(&wheel_rx_, 14);
 }
 
-ecu_node::~ecu_node() { board_->can().attach_wire(nullptr); }
+ecu_node::~ecu_node() {
+  board_->can().attach_wire(nullptr);
+}
 
-void ecu_node::run_until(board::cycles t) { runner_->run_until(t); }
+void ecu_node::run_until(board::cycles t) {
+  runner_->run_until(t);
+}
 
 void ecu_node::deliver(const fw::can_frame& f) {
   drive_vehicle_signals(f);

@@ -31,8 +31,9 @@ ecu_child::ecu_child(const std::string& program, const std::vector<std::string>&
   argv.push_back(nullptr);
   const int rc = ::posix_spawn(&pid_, program.c_str(), nullptr, nullptr, argv.data(), environ);
   if (rc != 0) {
-    throw std::runtime_error("cannot start the ECU '" + program + "': " + std::strerror(rc) +
-                             " (build it: cmake --build build/default --target cpsdrive-ecu, or give --ecu PATH)");
+    throw std::runtime_error(
+        "cannot start the ECU '" + program + "': " + std::strerror(rc) +
+        " (build it: cmake --build build/default --target cpsdrive-ecu, or give --ecu PATH)");
   }
 }
 

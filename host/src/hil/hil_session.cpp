@@ -15,7 +15,8 @@ namespace {
 constexpr double bus_bitrate_bps = 500'000.0;
 
 bool is_host_id(std::uint32_t id) {
-  return (id >= fw::msg_id_sensor_ego && id <= fw::msg_id_sensor_encoder_imu) || id == fw::msg_id_host_heartbeat;
+  return (id >= fw::msg_id_sensor_ego && id <= fw::msg_id_sensor_encoder_imu) ||
+         id == fw::msg_id_host_heartbeat;
 }
 
 }  // namespace
@@ -64,16 +65,26 @@ bool hil_session::on_frame(const fw::can_frame& f, std::chrono::nanoseconds t, s
   }
   const fw::rx_result r = fw::message_rx_check(&rx_, f, nullptr, 0);
   switch (r.verdict) {
-    case fw::rx_verdict::unknown_id: ++fig_.unknown_id; return false;
-    case fw::rx_verdict::wrong_dlc: ++fig_.wrong_dlc; return false;
-    case fw::rx_verdict::bad_value: ++fig_.bad_value; return false;
+    case fw::rx_verdict::unknown_id:
+      ++fig_.unknown_id;
+      return false;
+    case fw::rx_verdict::wrong_dlc:
+      ++fig_.wrong_dlc;
+      return false;
+    case fw::rx_verdict::bad_value:
+      ++fig_.bad_value;
+      return false;
     case fw::rx_verdict::e2e_rejected:
-      if (r.e2e == fw::e2e_status::wrong_crc) ++fig_.e2e_wrong_crc;
-      else if (r.e2e == fw::e2e_status::repeated) ++fig_.e2e_repeated;
-      else ++fig_.e2e_wrong_sequence;
+      if (r.e2e == fw::e2e_status::wrong_crc)
+        ++fig_.e2e_wrong_crc;
+      else if (r.e2e == fw::e2e_status::repeated)
+        ++fig_.e2e_repeated;
+      else
+        ++fig_.e2e_wrong_sequence;
       return false;
     case fw::rx_verdict::wrong_id:
-    case fw::rx_verdict::accepted: break;
+    case fw::rx_verdict::accepted:
+      break;
   }
   if (r.e2e == fw::e2e_status::ok_some_lost) ++fig_.e2e_some_lost;
   if (f.id == fw::msg_id_actuation) {
@@ -133,11 +144,12 @@ bool hil_session::wait_for_ecu(std::chrono::milliseconds timeout) {
 
 void hil_session::send_frames(std::span<const fw::can_frame> frames) {
   // Heartbeats outside a step: sent as an exchange that awaits nothing within a zero deadline.
-  link_.exchange(frames, std::chrono::microseconds{0}, [&](const fw::can_frame& f, std::chrono::nanoseconds t) {
-    fw::actuation_raw unused{};
-    on_frame(f, t, 0, false, &unused);
-    return false;
-  });
+  link_.exchange(frames, std::chrono::microseconds{0},
+                 [&](const fw::can_frame& f, std::chrono::nanoseconds t) {
+                   fw::actuation_raw unused{};
+                   on_frame(f, t, 0, false, &unused);
+                   return false;
+                 });
   fig_.frames_sent += frames.size();
 }
 
@@ -146,9 +158,11 @@ sim::vehicle_controls hil_session::step(const sim::platoon_env& env) {
   const step_frames sensors = encode_step_frames(values, step_);
   std::vector<fw::can_frame> frames;
   frames.reserve(sensor_frames_per_step + 1);
-  if (options_.heartbeat_every_steps > 0 && step_ % static_cast<std::uint64_t>(options_.heartbeat_every_steps) == 0) {
+  if (options_.heartbeat_every_steps > 0 &&
+      step_ % static_cast<std::uint64_t>(options_.heartbeat_every_steps) == 0) {
     // Control time, not wall time: the same bytes on every bus.
-    frames.push_back(host_heartbeat_frame(static_cast<std::uint32_t>(step_ * static_cast<std::uint64_t>(options_.period.count()))));
+    frames.push_back(host_heartbeat_frame(
+        static_cast<std::uint32_t>(step_ * static_cast<std::uint64_t>(options_.period.count()))));
   }
   frames.insert(frames.end(), sensors.begin(), sensors.end());
 
@@ -157,7 +171,8 @@ sim::vehicle_controls hil_session::step(const sim::platoon_env& env) {
     received.emplace_back(f, t);
     return false;
   };
-  if (options_.realtime) link_.wait_until(start_ + static_cast<std::int64_t>(step_) * options_.period, collect);
+  if (options_.realtime)
+    link_.wait_until(start_ + static_cast<std::int64_t>(step_) * options_.period, collect);
 
   const auto counter = static_cast<std::uint8_t>(step_ % 15);
   fw::actuation_raw answer{};
@@ -168,24 +183,33 @@ sim::vehicle_controls hil_session::step(const sim::platoon_env& env) {
     on_frame(f, t, counter, false, &unused);
   }
   received.clear();
-  const exchange_result x = link_.exchange(frames, options_.deadline, [&](const fw::can_frame& f, std::chrono::nanoseconds t) {
-    received.emplace_back(f, t);
-    return f.id == fw::msg_id_actuation;  // checked below, in order; a bad one does not end the wait
-  });
+  const exchange_result x =
+      link_.exchange(frames, options_.deadline, [&](const fw::can_frame& f, std::chrono::nanoseconds t) {
+        received.emplace_back(f, t);
+        return f.id == fw::msg_id_actuation;  // checked below, in order; a bad one does not end the wait
+      });
   // The sent frames first (they left before anything of this step came back), then the arrivals.
   for (const fw::can_frame& f : frames) log(f, x.sent_at);
   fig_.frames_sent += frames.size();
-  for (const auto& [f, t] : received) got = on_frame(f, t, counter, !got, &answer) || got;
+  std::chrono::nanoseconds answer_at{};
+  for (const auto& [f, t] : received) {
+    if (on_frame(f, t, counter, !got, &answer)) {
+      got = true;
+      answer_at = t;
+    }
+  }
   // An ACTUATION that failed its check ended the link's wait early: wait on for a good one.
   while (!got) {
     const std::chrono::nanoseconds left = x.sent_at + options_.deadline - link_.now();
     if (left <= std::chrono::nanoseconds::zero()) break;
     bool ended = false;
-    link_.listen(std::chrono::duration_cast<std::chrono::microseconds>(left), [&](const fw::can_frame& f, std::chrono::nanoseconds t) {
-      got = on_frame(f, t, counter, true, &answer);
-      ended = got;
-      return ended;
-    });
+    link_.listen(std::chrono::duration_cast<std::chrono::microseconds>(left),
+                 [&](const fw::can_frame& f, std::chrono::nanoseconds t) {
+                   got = on_frame(f, t, counter, true, &answer);
+                   if (got) answer_at = t;
+                   ended = got;
+                   return ended;
+                 });
     if (!ended) break;
   }
 
@@ -195,8 +219,7 @@ sim::vehicle_controls hil_session::step(const sim::platoon_env& env) {
   sim::vehicle_controls controls{};
   ++fig_.steps;
   if (got) {
-    // The answer's arrival: for the link's own accepted frame x.answered_at, else the last arrival.
-    const std::chrono::nanoseconds at = x.answered ? x.answered_at : link_.now();
+    const std::chrono::nanoseconds at = answer_at;  // the good ACTUATION's arrival on the link's clock
     ++fig_.answered;
     outage_ = 0;
     rec.answered = true;
@@ -215,9 +238,10 @@ sim::vehicle_controls hil_session::step(const sim::platoon_env& env) {
     controls = to_controls(answer);
   } else {
     ++fig_.deadline_misses;
+    if (outage_ == 0) held_lateral_offset_ = values.lateral_offset;  // the lane to hold
     ++outage_;
     fig_.longest_outage_steps = std::max(fig_.longest_outage_steps, outage_);
-    controls = fail_safe_controls(values);
+    controls = fail_safe_controls(values, held_lateral_offset_);
     rec.steer_milli = static_cast<std::int16_t>(std::lround(controls.steer * 1000.0));
     rec.brake_milli = host_fail_safe_brake_milli;
   }
@@ -231,12 +255,14 @@ double hil_session::availability() const {
 }
 
 std::chrono::nanoseconds hil_session::downtime() const {
-  return static_cast<std::int64_t>(fig_.deadline_misses) * std::chrono::duration_cast<std::chrono::nanoseconds>(options_.period);
+  return static_cast<std::int64_t>(fig_.deadline_misses) *
+         std::chrono::duration_cast<std::chrono::nanoseconds>(options_.period);
 }
 
 double hil_session::bus_load() const {
   if (fig_.steps == 0) return 0.0;
-  const double seconds = static_cast<double>(fig_.steps) * std::chrono::duration<double>(options_.period).count();
+  const double seconds =
+      static_cast<double>(fig_.steps) * std::chrono::duration<double>(options_.period).count();
   return static_cast<double>(fig_.bus_bits) / (seconds * bus_bitrate_bps);
 }
 

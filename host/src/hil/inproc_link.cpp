@@ -10,13 +10,18 @@ namespace cpsdrive::host::hil {
 namespace {
 
 constexpr std::int64_t ns_per_cycle = 1'000'000'000LL / fw::board::cpu_hz;  // 10 ns at 100 MHz
-constexpr board::cycles slice = 20 * fw::board::cpu_hz / 1'000'000;          // 20 us
+constexpr board::cycles slice = 20 * fw::board::cpu_hz / 1'000'000;         // 20 us
 
-board::cycles to_cycles(std::chrono::nanoseconds t) { return static_cast<board::cycles>(t.count() / ns_per_cycle); }
-std::chrono::nanoseconds to_ns(board::cycles c) { return std::chrono::nanoseconds(static_cast<std::int64_t>(c) * ns_per_cycle); }
+board::cycles to_cycles(std::chrono::nanoseconds t) {
+  return static_cast<board::cycles>(t.count() / ns_per_cycle);
+}
+std::chrono::nanoseconds to_ns(board::cycles c) {
+  return std::chrono::nanoseconds(static_cast<std::int64_t>(c) * ns_per_cycle);
+}
 
 // Keeps one receive pending on a node and hands each frame of the message set to on_frame.
-void keep_receiving(can::bus& b, std::function<void(const fw::can_frame&, std::chrono::nanoseconds)> on_frame) {
+void keep_receiving(can::bus& b,
+                    std::function<void(const fw::can_frame&, std::chrono::nanoseconds)> on_frame) {
   can::receive_each(b, [on_frame](const can::frame& f) {
     const auto m = can::to_fw_frame(f);
     if (const auto* fw_frame = std::get_if<fw::can_frame>(&m)) on_frame(*fw_frame, f.timestamp);
@@ -57,7 +62,9 @@ inproc_link::~inproc_link() {
   io_.poll();
 }
 
-std::chrono::nanoseconds inproc_link::now() { return to_ns(node_->now()); }
+std::chrono::nanoseconds inproc_link::now() {
+  return to_ns(node_->now());
+}
 
 void inproc_link::pump() {
   medium_->advance_to(now());
@@ -91,8 +98,8 @@ void inproc_link::run_board(std::chrono::nanoseconds until, const frame_sink& si
   }
 }
 
-exchange_result inproc_link::exchange(std::span<const fw::can_frame> frames, std::chrono::microseconds deadline,
-                                      const frame_sink& sink) {
+exchange_result inproc_link::exchange(std::span<const fw::can_frame> frames,
+                                      std::chrono::microseconds deadline, const frame_sink& sink) {
   exchange_result r;
   r.sent_at = now();
   for (const fw::can_frame& f : frames) {

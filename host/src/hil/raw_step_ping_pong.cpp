@@ -6,8 +6,8 @@
 #include <net/if.h>
 #include <sys/socket.h>
 #include <sys/time.h>
-#include <time.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -109,7 +109,8 @@ std::vector<std::int64_t> raw_step_ping_pong(const std::string& interface, int r
     const std::int64_t t0 = realtime_ns();
     for (int k = 0; k < frames_per_step; ++k) {
       const can_frame out = make(first_sensor_id + static_cast<canid_t>(k), static_cast<std::uint32_t>(i));
-      if (::write(host.fd, &out, sizeof out) != static_cast<ssize_t>(sizeof out)) failure = std::strerror(errno);
+      if (::write(host.fd, &out, sizeof out) != static_cast<ssize_t>(sizeof out))
+        failure = std::strerror(errno);
     }
     can_frame in{};
     iovec iov{&in, sizeof in};

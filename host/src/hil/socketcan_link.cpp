@@ -23,7 +23,9 @@ socketcan_link::socketcan_link(const std::string& interface) : interface_(interf
   bus_ = std::make_unique<can::socketcan_bus>(io_, options);
 }
 
-std::chrono::nanoseconds socketcan_link::now() { return realtime_now(); }
+std::chrono::nanoseconds socketcan_link::now() {
+  return realtime_now();
+}
 
 bool socketcan_link::receive_until(std::chrono::nanoseconds until, std::chrono::microseconds first_wait,
                                    const frame_sink& sink, std::chrono::nanoseconds* accepted_at) {
@@ -44,12 +46,13 @@ bool socketcan_link::receive_until(std::chrono::nanoseconds until, std::chrono::
     // or the deadline): the common step costs no clock read here.
     const std::chrono::nanoseconds left = until - realtime_now();
     if (left <= std::chrono::nanoseconds::zero()) return false;
-    wait = std::max(std::chrono::duration_cast<std::chrono::microseconds>(left), std::chrono::microseconds{1});
+    wait =
+        std::max(std::chrono::duration_cast<std::chrono::microseconds>(left), std::chrono::microseconds{1});
   }
 }
 
-exchange_result socketcan_link::exchange(std::span<const fw::can_frame> frames, std::chrono::microseconds deadline,
-                                         const frame_sink& sink) {
+exchange_result socketcan_link::exchange(std::span<const fw::can_frame> frames,
+                                         std::chrono::microseconds deadline, const frame_sink& sink) {
   exchange_result r;
   r.sent_at = realtime_now();
   for (const fw::can_frame& f : frames) {
@@ -68,10 +71,13 @@ void socketcan_link::wait_until(std::chrono::nanoseconds t, const frame_sink& si
   if (left <= std::chrono::nanoseconds::zero()) return;
   const auto wait = std::chrono::duration_cast<std::chrono::microseconds>(left);
   // Frames that arrive meanwhile are handed on; an accepted one does not end the pacing.
-  receive_until(t, std::max(wait, std::chrono::microseconds{1}), [&](const fw::can_frame& f, std::chrono::nanoseconds at) {
-    sink(f, at);
-    return false;
-  }, nullptr);
+  receive_until(
+      t, std::max(wait, std::chrono::microseconds{1}),
+      [&](const fw::can_frame& f, std::chrono::nanoseconds at) {
+        sink(f, at);
+        return false;
+      },
+      nullptr);
 }
 
 }  // namespace cpsdrive::host::hil

@@ -159,7 +159,7 @@ TEST_CASE("ecu rejects a stale repeated frame", "[firmware][app]") {
 TEST_CASE("ecu goes to the safe state on a sensor timeout and recovers", "[firmware][app]") {
   harness h;
   scene s;
-  s.lateral = 0.4F;  // left of the centre: the fail-safe steering brings it back (right, negative)
+  s.lateral = 0.4F;  // left of the road's centre: in the left lane, which the fail-safe holds
   for (std::uint32_t k = 1; k <= 5; ++k) h.step(k, s);
   h.tick_to(100 + 61);  // no frames for more than 60 ms
   CHECK(h.ecu.state == ecu_state::fail_safe);
@@ -167,14 +167,18 @@ TEST_CASE("ecu goes to the safe state on a sensor timeout and recovers", "[firmw
   CHECK((ecu_core_leds(&h.ecu) & 0x02) != 0);
   const std::size_t before = h.actuations().size();
   // The host comes back: the first recovery_steps - 1 steps are answered with the fail-safe command.
-  for (std::uint32_t k = 9; k <= 12; ++k) h.step(k, s);
+  // Its first command holds the offset it finds (0.4: no steering, not back to the road's centre);
+  // then the car drifts 0.1 further left and is steered back right by 0.3 per full offset.
+  h.step(9, s);
+  s.lateral = 0.5F;
+  for (std::uint32_t k = 10; k <= 12; ++k) h.step(k, s);
   auto acts = h.actuations();
   REQUIRE(acts.size() == before + 4);
   for (std::size_t i = before; i < acts.size(); ++i) {
     CHECK(acts[i].source == static_cast<std::uint8_t>(actuation_source::fail_safe));
     CHECK(acts[i].brake == 300);
     CHECK(acts[i].throttle == 0);
-    CHECK(acts[i].steer < 0);
+    CHECK(acts[i].steer == (i == before ? 0 : -30));
   }
   CHECK(h.ecu.state == ecu_state::fail_safe);
   h.step(13, s);  // the fifth good step in a row ends the safe state

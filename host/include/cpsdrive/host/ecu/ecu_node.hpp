@@ -33,9 +33,9 @@ namespace cpsdrive::host::ecu {
 std::vector<std::uint8_t> read_checked_weights(const std::filesystem::path& path);
 
 struct ecu_node_stats {
-  std::uint64_t delivered = 0;        // frames handed to the CAN controller
-  std::uint64_t wheel_updates = 0;    // accepted SENSOR_ENCODER_IMU frames that moved the wheel
-  std::uint64_t reset_presses = 0;    // the reset switch
+  std::uint64_t delivered = 0;      // frames handed to the CAN controller
+  std::uint64_t wheel_updates = 0;  // accepted SENSOR_ENCODER_IMU frames that moved the wheel
+  std::uint64_t reset_presses = 0;  // the reset switch
 };
 
 class ecu_node {

@@ -3,8 +3,10 @@
 //
 // The fail-safe is the firmware's own (ecu_core.cpp, FAIL_SAFE: controlled braking in lane), computed
 // on the host from the step's sensor values with the same integer law: brake 0.3, no throttle, steer
-// -(0.3 lateral offset + heading error in rad), at most 0.2 either way. So a car whose ECU falls silent
-// behaves as one whose ECU has declared its own fail-safe. Part of host/.
+// -(0.3 (lateral offset - held offset) + heading error in rad), at most 0.2 either way, where the held
+// offset is the one the car had at the outage's first step: the lateral offset is measured from the
+// road's centre, and steering it to 0 would cross lanes. So a car whose ECU falls silent behaves as
+// one whose ECU has declared its own fail-safe. Part of host/.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +22,7 @@ inline constexpr std::int16_t host_fail_safe_brake_milli = 300;  // = fw::ecu_co
 // The command in the simulator's units (0.001 steps, exactly as the nine actions' levels: 120 raw is
 // the same double as 0.12); automatic gearbox.
 sim::vehicle_controls to_controls(const fw::actuation_raw& a);
-sim::vehicle_controls fail_safe_controls(const sensor_values& v);
+// held_lateral_offset: the lateral offset (of the half width) when the outage began.
+sim::vehicle_controls fail_safe_controls(const sensor_values& v, double held_lateral_offset);
 
 }  // namespace cpsdrive::host::hil

@@ -27,11 +27,12 @@
 namespace cpsdrive::host::hil {
 
 struct session_options {
-  std::chrono::microseconds deadline{20'000};  // one control period: the answer must come before the next step
-  bool realtime = false;                       // pace steps at 50 Hz of the link's clock
+  std::chrono::microseconds deadline{
+      20'000};            // one control period: the answer must come before the next step
+  bool realtime = false;  // pace steps at 50 Hz of the link's clock
   std::chrono::milliseconds period{20};
-  int heartbeat_every_steps = 5;               // HOST_HEARTBEAT every 100 ms of control time
-  std::string log_interface = "vcan0";         // the interface name in the candump log
+  int heartbeat_every_steps = 5;        // HOST_HEARTBEAT every 100 ms of control time
+  std::string log_interface = "vcan0";  // the interface name in the candump log
 };
 
 // One control step as the host saw it.
@@ -53,12 +54,13 @@ latency_summary summarise_ns(std::vector<std::int64_t> samples_ns);
 
 struct session_figures {
   std::uint64_t steps = 0, answered = 0, deadline_misses = 0;
-  std::uint64_t late_answers = 0;    // ACTUATION frames of an earlier step (arrived after its deadline)
+  std::uint64_t late_answers = 0;  // ACTUATION frames of an earlier step (arrived after its deadline)
   std::uint64_t longest_outage_steps = 0;
   // E2E and frame errors of the frames the host received, by kind.
   std::uint64_t e2e_wrong_crc = 0, e2e_repeated = 0, e2e_wrong_sequence = 0, e2e_some_lost = 0;
   std::uint64_t wrong_dlc = 0, bad_value = 0, unknown_id = 0;
-  std::uint64_t foreign_host_frames = 0;  // frames with the HOST's ids that the host did not send (an injector)
+  std::uint64_t foreign_host_frames =
+      0;  // frames with the HOST's ids that the host did not send (an injector)
   std::uint64_t frames_sent = 0, frames_received = 0, bus_bits = 0;
   std::array<std::uint64_t, 3> by_source{};  // answered steps per actuation_source
   std::uint64_t ecu_status_frames = 0, ecu_fault_frames = 0, ecu_heartbeats = 0;
@@ -81,14 +83,14 @@ class hil_session {
 
   const session_figures& figures() const noexcept { return fig_; }
   const std::vector<step_record>& records() const noexcept { return records_; }
-  double availability() const;           // answered / steps
+  double availability() const;                // answered / steps
   std::chrono::nanoseconds downtime() const;  // control time without an ECU command: misses x period
   // Bits of every frame the host sent or received over the control time (steps x period) at 500 kbit/s.
   double bus_load() const;
 
  private:
-  bool on_frame(const fw::can_frame& f, std::chrono::nanoseconds t, std::uint8_t awaited_counter, bool awaiting,
-                fw::actuation_raw* answer);
+  bool on_frame(const fw::can_frame& f, std::chrono::nanoseconds t, std::uint8_t awaited_counter,
+                bool awaiting, fw::actuation_raw* answer);
   void log(const fw::can_frame& f, std::chrono::nanoseconds t);
   void send_frames(std::span<const fw::can_frame> frames);
 
@@ -100,6 +102,7 @@ class hil_session {
   std::vector<step_record> records_;
   std::uint64_t step_ = 0;
   std::uint64_t outage_ = 0;
+  double held_lateral_offset_ = 0.0;  // the fail-safe's lane during an outage
   std::chrono::nanoseconds start_{};
   std::chrono::nanoseconds previous_answer_{};
   bool have_previous_answer_ = false;

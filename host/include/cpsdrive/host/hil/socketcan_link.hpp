@@ -28,8 +28,8 @@ class socketcan_link final : public ecu_link {
 
  private:
   // Receives until `until` (clock) or the sink accepts a frame; true when it did.
-  bool receive_until(std::chrono::nanoseconds until, std::chrono::microseconds first_wait, const frame_sink& sink,
-                     std::chrono::nanoseconds* accepted_at);
+  bool receive_until(std::chrono::nanoseconds until, std::chrono::microseconds first_wait,
+                     const frame_sink& sink, std::chrono::nanoseconds* accepted_at);
 
   std::string interface_;
   boost::asio::io_context io_;

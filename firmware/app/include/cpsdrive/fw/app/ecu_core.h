@@ -15,7 +15,8 @@
 //   RUNNING/SAFETY_OVERRIDE --sensor timeout | accelerator failure | host heartbeat lost | bus-off-->
 //   FAIL_SAFE --recovery_steps good steps in a row (frames clean, accelerator answering)--> RUNNING
 // In FAIL_SAFE and FAULT every complete step is answered with the fail-safe command, controlled
-// braking in lane: fail_safe_brake and a steering law that brings the car back to the lane centre.
+// braking in lane: fail_safe_brake and a steering law that holds the lateral position the car had when
+// the fail-safe began (its lane) and its heading along the road.
 #pragma once
 
 #include <stddef.h>
@@ -120,6 +121,9 @@ struct ecu_core {
   bool faults_changed;
   bool step_clean;  // no transient fault since the last complete step
   uint32_t good_steps;
+  // The fail-safe's lane: the lateral offset (0.001 of the half width) at its first command.
+  bool fail_safe_held;
+  int32_t fail_safe_lateral;
   // Periodic frames.
   uint32_t boot_ms;
   uint32_t next_status_ms;
