@@ -57,6 +57,7 @@ struct hil_options {
   std::string log = "hil-bus.log";
   std::string uart_log = "hil-uart.log";
   std::string ecu_stats = "hil-ecu.json";
+  std::string ecu_pty;  // a symlink to the ECU's UART pty (for picocom, screen, cpsdrive monitor)
   std::string actions_csv;
   std::string json_file;
   bool json = false;
@@ -123,6 +124,7 @@ int run_hil(hil_options& o) {
     const std::string program = o.ecu.empty() ? program_directory() + "/cpsdrive-ecu" : o.ecu;
     std::vector<std::string> args{"--interface", o.ecu_interface, "--weights", o.weights};
     if (!o.uart_log.empty()) args.insert(args.end(), {"--uart-log", o.uart_log});
+    if (!o.ecu_pty.empty()) args.insert(args.end(), {"--pty-link", o.ecu_pty});
     if (!o.ecu_stats.empty()) {
       std::error_code ec;
       std::filesystem::remove(o.ecu_stats, ec);  // a stale file must not pass for this run's
@@ -330,6 +332,8 @@ command_runner setup_hil(CLI::App& app) {
   opts.flag("--realtime", o->realtime, "pace the steps at 50 Hz of wall time, as a car would");
   opts.text("--log", o->log, "FILE", "the bus traffic as a candump -L log (default hil-bus.log)");
   opts.text("--uart-log", o->uart_log, "FILE", "the ECU's UART byte stream (default hil-uart.log)");
+  opts.text("--ecu-pty", o->ecu_pty, "PATH",
+            "the ECU offers its UART as a pty, linked at PATH (cpsdrive monitor --input PATH)");
   opts.text("--ecu-stats", o->ecu_stats, "FILE",
             "where cpsdrive-ecu writes its figures (default hil-ecu.json)");
   opts.text("--actions-csv", o->actions_csv, "FILE", "one row per step: the ECU's decision (atomically)");

@@ -19,7 +19,9 @@ namespace {
 constexpr std::int64_t ns_per_cycle = 1'000'000'000LL / cpsdrive::fw::board::cpu_hz;
 constexpr board::cycles slice = 20 * cpsdrive::fw::board::cpu_hz / 1'000'000;  // 20 us
 constexpr int max_slices_ahead = 50;                                           // 1 ms
+constexpr board::cycles max_lead = 5 * cpsdrive::fw::board::cpu_hz / 1000;     // 5 ms
 constexpr std::chrono::microseconds idle_wait{1000};
+constexpr board::cycles drain_time = 20 * cpsdrive::fw::board::cpu_hz / 1000;  // 20 ms
 
 std::chrono::nanoseconds realtime_now() {
   timespec ts{};
@@ -110,15 +112,23 @@ process_figures run_ecu_process(const process_options& options, uart_outputs& ua
     }
     // After a frame the kernel's timestamp said what time it is; only a quiet wait needs the clock
     // (a system call, which inside User-Mode Linux costs as much as a receive).
-    const board::cycles wall = just_received ? board::cycles{0} : board_at(realtime_now());
+    const board::cycles wall = just_received ? node.now() : board_at(realtime_now());
     just_received = false;
-    if (wall > node.now()) node.run_until(wall);
+    if (wall > node.now()) {
+      node.run_until(wall);
+    } else if (node.can_busy() && node.now() - wall < max_lead) {
+      node.run_for(slice);  // still owes the bus frames: run on ahead of the wall, within the lead
+    }
     if (node.take_uart(uart_bytes) > 0) {
       uart.write(uart_bytes);
       uart_bytes.clear();
     }
+    // A board that still owes the bus frames (a burst of periodic frames and an ACTUATION is more
+    // than the 1 ms run-ahead) must not sleep in the receive: the kernel rounds its timeout up to
+    // whole ticks (10 ms and more inside User-Mode Linux), and the answer would wait that long.
+    const std::chrono::microseconds wait = node.can_busy() ? std::chrono::microseconds{0} : idle_wait;
     boost::system::error_code ec;
-    const std::optional<fw::can_frame> f = bus.receive_message_for(idle_wait, ec);
+    const std::optional<fw::can_frame> f = bus.receive_message_for(wait, ec);
     if (!f) {
       if (ec && ec != boost::asio::error::timed_out && ec != boost::asio::error::interrupted) {
         throw boost::system::system_error(ec, "cpsdrive-ecu: receiving on " + options.interface);
@@ -136,6 +146,9 @@ process_figures run_ecu_process(const process_options& options, uart_outputs& ua
     node.deliver(*f);
     for (int i = 0; i < max_slices_ahead && node.can_busy(); ++i) node.run_for(slice);
   }
+  // A clean stop lets the UART finish what the firmware queued (a 38-byte record is 3.3 ms at 115200
+  // baud), so every record the firmware counts as sent reaches the pty and the log.
+  node.run_for(drain_time);
   if (node.take_uart(uart_bytes) > 0) uart.write(uart_bytes);
 
   add_application_counts(node, fig);

@@ -3,13 +3,15 @@
 // Board time follows the wall clock (CLOCK_REALTIME, the clock of the kernel's receive timestamps):
 // while idle the board runs up to now, a frame is delivered at its kernel arrival time, and then the
 // board runs ahead in 20 us slices for as long as its CAN controller holds work (a frame the firmware
-// has not read, a transmission not finished), at most 1 ms: the answer goes out as soon as the
-// emulation has computed it instead of waiting for the wall clock to catch up with the emulated wire
-// time. Board time therefore leads the wall by at most that much; it never falls behind by more than
-// one receive wait (1 ms), which is how often the loop comes round when the bus is quiet (the
-// firmware's 1 ms tick). One socket, blocking receives with a 1 ms timeout, send_now for each frame
-// the controller transmits: no event loop in the path (docs/can-bench.md). Reset of the board's switch
-// and shutdown are requested from signal handlers or the stdin command thread through atomics.
+// has not read, a transmission not finished), 1 ms per frame and 5 ms in all: the answer goes out as
+// soon as the emulation has computed it instead of waiting for the wall clock to catch up with the
+// emulated wire time. While the controller is busy the loop never sleeps in a receive (the kernel
+// rounds a receive timeout up to its tick: 10 ms and more in User-Mode Linux, which once held an
+// ACTUATION queued behind a burst of periodic frames past its 20 ms deadline). Board time therefore
+// leads the wall by at most 5 ms; it falls behind by at most one receive wait when the bus is quiet. One
+// socket, blocking receives with a 1 ms timeout, send_now for each frame the controller transmits: no event
+// loop in the path (docs/can-bench.md). Reset of the board's switch and shutdown are requested from signal
+// handlers or the stdin command thread through atomics.
 #pragma once
 
 #include <atomic>

@@ -17,6 +17,7 @@ namespace cpsdrive::host::ecu {
 namespace {
 
 constexpr board::cycles cycles_per_ms = fw::board::cpu_hz / 1000;
+constexpr double control_period_s = 0.020;         // the host's step: one SENSOR_ENCODER_IMU per period
 constexpr std::uint8_t sr_receive_buffer = 0x01;   // RBS: the RX FIFO holds a message
 constexpr std::uint8_t sr_transmit_buffer = 0x04;  // TBS: the TX buffer is released
 
@@ -109,9 +110,13 @@ void ecu_node::drive_vehicle_signals(const fw::can_frame& f) {
     wheel_counts_ += delta;
   }
   last_count_ = count;
-  // The board's encoder is the vehicle's (256 lines, 1024 edges per revolution): the wheel moves to the
-  // count the frame carries, passing every edge in between (a step's 20-odd edges at 35 m/s).
-  board_->qei().move_to(wheel_counts_);
+  // The board's encoder is the vehicle's (256 lines, 1024 edges per revolution). The wheel turns on at
+  // the last step's rate (so the encoder's velocity capture, every 10 ms, sees a steady speed and not
+  // a 20-odd-edge jump every 20 ms), and is put right at each frame: moved forward to the frame's count
+  // when it lags, held while it leads (a slowing wheel never turns backwards).
+  board::qei_model& qei = board_->qei();
+  if (qei.position() < wheel_counts_) qei.move_to(wheel_counts_);
+  qei.set_velocity(delta > 0 ? static_cast<double>(delta) / control_period_s : 0.0);
   board_->imu().set_sample(m.accel_long_mps2, m.accel_lat_mps2, m.yaw_rate_radps);
   board_->bus().refresh();
   ++stats_.wheel_updates;

@@ -22,3 +22,25 @@ if(NOT CPSDRIVE_SANITIZE)
   # steals the guest's only CPU.
   set_tests_properties(uml/hil uml/hil_faults PROPERTIES LABELS "hil;uml" RUN_SERIAL TRUE)
 endif()
+
+# Bad input, named: a weight image of another network, for both programs (exit 1); cpsdrive-ecu's flags
+# (exit 2). cpsdrive hil's flags are in tests/host/cli/test_cli_usage.cpp with the other commands'.
+cpsdrive_add_expected_failure(hil_refuses_other_network LABEL hil
+  REGEX "weight image '.*paper12.img' refused: .*not the network the board's accelerator is built for"
+  COMMAND $<TARGET_FILE:cpsdrive> hil --bus inproc --weights ${PROJECT_SOURCE_DIR}/host/weights/paper12.img)
+cpsdrive_add_expected_failure(hil_refuses_corrupt_weights LABEL hil
+  REGEX "weight image '.*cpsdrive.dbc': [0-9]+ bytes is not a whole number of 32-bit words|weight image '.*cpsdrive.dbc' refused"
+  COMMAND $<TARGET_FILE:cpsdrive> hil --bus inproc --weights ${PROJECT_SOURCE_DIR}/firmware/can/cpsdrive.dbc)
+cpsdrive_add_expected_failure(ecu_refuses_other_network LABEL hil
+  REGEX "cpsdrive-ecu: weight image '.*paper12.img' refused"
+  COMMAND $<TARGET_FILE:cpsdrive-ecu> --weights ${PROJECT_SOURCE_DIR}/host/weights/paper12.img)
+cpsdrive_add_expected_failure(ecu_refuses_missing_weights LABEL hil
+  REGEX "cpsdrive-ecu: weight image 'no-such.img': cannot be opened"
+  COMMAND $<TARGET_FILE:cpsdrive-ecu> --weights no-such.img)
+cpsdrive_add_expected_failure(ecu_rejects_bad_flag LABEL hil
+  REGEX "cpsdrive-ecu: .*--bogus"
+  COMMAND $<TARGET_FILE:cpsdrive-ecu> --bogus)
+# Without CAN in this kernel and --no-uml, cpsdrive-ecu and cpsdrive hil say so (exit 1).
+cpsdrive_add_expected_failure(ecu_without_can_names_the_interface LABEL hil
+  REGEX "cpsdrive-ecu: .*vcan9"
+  COMMAND $<TARGET_FILE:cpsdrive-ecu> --interface vcan9)

@@ -7,9 +7,10 @@
 // CAN. A HIL rig drives those wires from the simulator; here the only link between the processes is
 // the CAN bus, so the node takes the wheel position and the motion from the SENSOR_ENCODER_IMU frames
 // it receives (the values the host publishes for the same instant), after its own checked receive
-// (an injected or corrupted frame does not move the wheel): the encoder's quadrature position moves
-// to the frame's count (unwrapped from its 16 bits), the IMU samples the frame's yaw rate and
-// accelerations.
+// (an injected or corrupted frame does not move the wheel): the encoder's wheel turns at the last
+// step's rate and is put right to the frame's count (unwrapped from its 16 bits) at each frame; the IMU
+// samples the frame's yaw rate and accelerations. The rate assumes the car's 50 Hz: in a run faster
+// than real time the board's clock and the car's differ, and so do speeds measured on the board.
 //
 // Time is board time (CPU cycles at fw::board::cpu_hz). The caller moves it: run_until(), deliver() at
 // now(). One ecu_node per thread (the firmware has one static instance). Part of host/.
