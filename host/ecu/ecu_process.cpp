@@ -126,7 +126,10 @@ process_figures run_ecu_process(const process_options& options, uart_outputs& ua
     // A board that still owes the bus frames (a burst of periodic frames and an ACTUATION is more
     // than the 1 ms run-ahead) must not sleep in the receive: the kernel rounds its timeout up to
     // whole ticks (10 ms and more inside User-Mode Linux), and the answer would wait that long.
-    const std::chrono::microseconds wait = node.can_busy() ? std::chrono::microseconds{0} : idle_wait;
+    // At the lead's cap it may sleep (the board is ahead anyway): a controller that stays busy (bus-off
+    // retries, a firmware that stopped reading) must not turn the loop into a spin.
+    const bool owes = node.can_busy() && (wall > node.now() || node.now() - wall < max_lead);
+    const std::chrono::microseconds wait = owes ? std::chrono::microseconds{0} : idle_wait;
     boost::system::error_code ec;
     const std::optional<fw::can_frame> f = bus.receive_message_for(wait, ec);
     if (!f) {

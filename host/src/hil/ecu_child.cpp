@@ -2,15 +2,15 @@
 #include "cpsdrive/host/hil/ecu_child.hpp"
 
 #include <signal.h>
-#include <spawn.h>
+#include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstring>
 #include <stdexcept>
 #include <thread>
-
-extern char** environ;
 
 namespace cpsdrive::host::hil {
 namespace {
@@ -29,11 +29,30 @@ ecu_child::ecu_child(const std::string& program, const std::vector<std::string>&
   std::vector<char*> argv;
   for (std::string& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const int rc = ::posix_spawn(&pid_, program.c_str(), nullptr, nullptr, argv.data(), environ);
-  if (rc != 0) {
-    throw std::runtime_error(
-        "cannot start the ECU '" + program + "': " + std::strerror(rc) +
-        " (build it: cmake --build build/default --target cpsdrive-ecu, or give --ecu PATH)");
+  // An exec failure travels back through a close-on-exec pipe: EOF means the program runs.
+  int report[2];
+  if (::pipe2(report, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  const pid_t parent = ::getpid();
+  pid_ = ::fork();
+  if (pid_ < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid_ == 0) {
+    // The ECU must not outlive the host: a host killed by a signal runs no destructor.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(127);
+    ::execv(program.c_str(), argv.data());
+    const int err = errno;
+    (void)!::write(report[1], &err, sizeof err);
+    ::_exit(127);
+  }
+  ::close(report[1]);
+  int err = 0;
+  const ssize_t n = ::read(report[0], &err, sizeof err);
+  ::close(report[0]);
+  if (n == static_cast<ssize_t>(sizeof err)) {
+    ::waitpid(pid_, nullptr, 0);
+    reaped_ = true;
+    throw std::runtime_error("cannot start the ECU '" + program + "': " + std::strerror(err) +
+                             " (build it: cmake --build build/default --target cpsdrive-ecu, or give --ecu PATH)");
   }
 }
 

@@ -6,7 +6,8 @@
 #     frames (cangen), a short ACTUATION and a replayed one (cansend): counted by kind, no collision;
 #  3. the ECU's reset switch pressed mid-run (SIGUSR1): two boots, and it drives on;
 #  4. host and ECU on two buses joined by can-utils' gateway (cangw, kernel module can-gw): the route
-#     to the ECU deleted for 300 ms drops every host frame: both sides' fail-safe, then recovery.
+#     to the ECU deleted for 300 ms drops every host frame: both sides' fail-safe, then recovery;
+#  5. cpsdrive-ecu alone, driven by its stdin commands (reset, status, quit).
 # Usage: hil_faults_in_uml.sh CPSDRIVE PYTHON DBC CHECKER
 set -euo pipefail
 cpsdrive=$1 py=$2 dbc=$3 check=$4
@@ -56,3 +57,13 @@ cangw -A -s vcan0 -d vcan1 -e
 wait "$run"
 cangw -F
 "$py" "$check" drop drop.json drop-ecu.json drop.csv
+
+echo "--- 5. cpsdrive-ecu on its own: the stdin commands reset and quit"
+{ sleep 1; echo reset; sleep 1; echo status; echo quit; } |
+  "$(dirname "$cpsdrive")/cpsdrive-ecu" --interface vcan0 --commands --stats-json alone.json --uart-log alone-uart.log
+"$py" -c '
+import json, sys
+e = json.load(open("alone.json"))
+ok = e["reset_presses"] == 1 and e["boots"] == 2 and e["final_state"] == "WAIT_HOST"
+print("commands: reset presses", e["reset_presses"], "boots", e["boots"], "final state", e["final_state"])
+sys.exit(0 if ok else "FAIL: the stdin reset did not restart the application, or quit did not stop it")'

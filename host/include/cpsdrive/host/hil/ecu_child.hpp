@@ -1,5 +1,5 @@
-// cpsdrive::host::hil cpsdrive-ecu as a child process of `cpsdrive hil`: started with posix_spawn (its
-// stderr is ours), signalled (SIGUSR1: the board's reset switch; SIGKILL: a crashed ECU, for the fault
+// cpsdrive::host::hil cpsdrive-ecu as a child process of `cpsdrive hil`: started with fork and exec (its
+// stderr is ours; it gets SIGTERM when the host dies, PR_SET_PDEATHSIG, so no ECU is left behind), signalled (SIGUSR1: the board's reset switch; SIGKILL: a crashed ECU, for the fault
 // tests), stopped with SIGTERM and waited for (SIGKILL after a grace period). Part of host/.
 #pragma once
 
