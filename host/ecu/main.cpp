@@ -18,6 +18,7 @@
 
 #include "cli/args.hpp"
 #include "cpsdrive/base/atomic_file.hpp"
+#include "cpsdrive/base/nearest_rank.hpp"
 #include "cpsdrive/host/ecu/ecu_node.hpp"
 #include "ecu_process.hpp"
 
@@ -68,10 +69,8 @@ void command_thread(ecu_app::process_controls& controls) {
 nlohmann::json figures_json(const ecu_app::process_figures& f, const std::string& interface) {
   std::vector<std::int64_t> t = f.turnaround_ns;
   std::sort(t.begin(), t.end());
-  const auto pct = [&](double p) {
-    if (t.empty()) return 0.0;
-    const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(t.size())));
-    return static_cast<double>(t[std::clamp<std::size_t>(k, 1, t.size()) - 1]) / 1000.0;
+  const auto pct = [&](double q) {
+    return t.empty() ? 0.0 : static_cast<double>(base::nearest_rank(t, q)) / 1000.0;
   };
   nlohmann::json j;
   j["interface"] = interface;

@@ -12,7 +12,7 @@ cpsdrive_warnings(cpsdrive_host_can)
 # and the control step's bus load, measured on a SocketCAN interface (vcan inside User-Mode Linux).
 add_library(cpsdrive_host_can_bench STATIC bench/ping_pong.cpp bench/throughput.cpp bench/bus_load.cpp)
 target_include_directories(cpsdrive_host_can_bench PUBLIC ${cpsdrive_host_include})
-target_link_libraries(cpsdrive_host_can_bench PUBLIC cpsdrive_host_can cpsdrive_fw_messages cpsdrive_fw_e2e
+target_link_libraries(cpsdrive_host_can_bench PUBLIC cpsdrive_host_can cpsdrive_fw_messages cpsdrive_fw_e2e cpsdrive_base
   Boost::headers Threads::Threads)
 cpsdrive_warnings(cpsdrive_host_can_bench)
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cpsdrive/base/nearest_rank.hpp"
 #include "cpsdrive/fw/can_bits.h"
 #include "cpsdrive/fw/can_messages.h"
 #include "cpsdrive/host/can/fw_frame.hpp"
@@ -26,14 +27,10 @@ latency_summary summarise_ns(std::vector<std::int64_t> samples) {
   s.samples = samples.size();
   if (samples.empty()) return s;
   std::sort(samples.begin(), samples.end());
-  const auto rank = [&](double p) {
-    const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(samples.size())));
-    return samples[std::clamp<std::size_t>(k, 1, samples.size()) - 1];
-  };
   double sum = 0;
   for (std::int64_t v : samples) sum += static_cast<double>(v);
-  s.p50_us = static_cast<double>(rank(0.50)) / 1000.0;
-  s.p99_us = static_cast<double>(rank(0.99)) / 1000.0;
+  s.p50_us = static_cast<double>(base::nearest_rank(samples, 0.50)) / 1000.0;
+  s.p99_us = static_cast<double>(base::nearest_rank(samples, 0.99)) / 1000.0;
   s.max_us = static_cast<double>(samples.back()) / 1000.0;
   s.mean_us = sum / static_cast<double>(samples.size()) / 1000.0;
   return s;

@@ -31,6 +31,7 @@ reasons when a check fails.
 """
 import csv
 import json
+import os
 import sys
 
 PAPER_METRICS = ["collision_rate", "behaviour_similarity", "distance_m", "total_reward", "timesteps",
@@ -47,13 +48,9 @@ def rows(path):
         return list(csv.DictReader(f))
 
 
-def crc8_profile1(data):
-    crc = 0
-    for byte in data:
-        crc ^= byte
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
-    return crc
+# The E2E CRC as the codec's independent check computes it (one definition for the test scripts).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "firmware", "can"))
+from check_with_canmatrix import crc8_profile1  # noqa: E402
 
 
 def check_same(errors, inproc_json, vcan_json, inproc_csv, vcan_csv):

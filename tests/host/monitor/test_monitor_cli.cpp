@@ -26,6 +26,7 @@
 
 #include "../cli/run_program.hpp"
 #include "damaged_log.hpp"
+#include "text_files.hpp"
 
 extern char** environ;
 
@@ -38,17 +39,8 @@ namespace {
 
 const std::string exe = CPSDRIVE_EXE;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
+using cpsdrive::host::monitor::test::lines_of;
+using cpsdrive::host::monitor::test::slurp;
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> fields;
@@ -211,21 +203,9 @@ TEST_CASE("monitor reads every record from a pty in raw mode and ends with exit 
   REQUIRE((before.c_lflag & ICANON) != 0);  // a fresh pty is in cooked mode: the monitor must change it
 
   const std::string dir = cpsdrive::test::make_temp_dir();
-  const std::string out_path = dir + "/stdout", err_path = dir + "/stderr", csv = dir + "/pty.csv";
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0600);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0600);
-  std::vector<std::string> args{exe, "monitor", "--input", slave, "--csv", csv, "--json", "--quiet"};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  REQUIRE(::posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ) == 0);
-  posix_spawn_file_actions_destroy(&actions);
+  const std::string csv = dir + "/pty.csv";
+  cpsdrive::test::started_program monitor =
+      cpsdrive::test::start_program(exe, {"monitor", "--input", slave, "--csv", csv, "--json", "--quiet"});
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   const auto wait_for = [&](const auto& condition) {
     while (!condition()) {
@@ -253,17 +233,11 @@ TEST_CASE("monitor reads every record from a pty in raw mode and ends with exit 
       raw && wait_for([&] { return lines_of(slurp(csv + ".part")).size() == want.size() + 1; });
   CHECK(all_read);
   ::close(master);
-  int status = 0;
-  const bool ended = wait_for([&] { return ::waitpid(pid, &status, WNOHANG) == pid; });
-  if (!ended) {
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, &status, 0);
-  }
-  REQUIRE(ended);
-  INFO("stdout: " << slurp(out_path) << "\nstderr: " << slurp(err_path));
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 0);
-  const json j = json::parse(slurp(out_path));
+  const cpsdrive::test::program_result r = cpsdrive::test::finish_program(monitor, std::chrono::seconds(30));
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE_FALSE(r.timed_out);
+  CHECK(r.exit_code == 0);
+  const json j = json::parse(r.out);
   CHECK(j["input_kind"] == "terminal");
   CHECK(j["end"] == "end of input");
   CHECK(j["records"] == 300);
@@ -283,21 +257,11 @@ TEST_CASE("monitor reads every record from a pty in raw mode and ends with exit 
 TEST_CASE("monitor follows a growing log and finishes cleanly on SIGINT", "[monitor]") {
   const damaged_log d = make_damaged_log();
   const std::string dir = cpsdrive::test::make_temp_dir();
-  const std::string log = dir + "/growing.log", csv = dir + "/f.csv", out_path = dir + "/stdout";
+  const std::string log = dir + "/growing.log", csv = dir + "/f.csv";
   const std::size_t first = 3 * fw::telemetry_frame_max;  // R0, R1 (flipped) and R2: every frame is 38 bytes
   write_bytes(log, bytes(d.log.begin(), d.log.begin() + first));
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0600);
-  std::vector<std::string> args{exe,     "monitor", "--input", log,      "--follow",
-                                "--csv", csv,       "--json",  "--quiet"};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  REQUIRE(::posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ) == 0);
-  posix_spawn_file_actions_destroy(&actions);
+  cpsdrive::test::started_program monitor = cpsdrive::test::start_program(
+      exe, {"monitor", "--input", log, "--follow", "--csv", csv, "--json", "--quiet"});
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   const auto rows_now = [&] { return lines_of(slurp(csv + ".part")).size(); };
   // The first three frames give two rows (R1 is refused); then the rest arrives.
@@ -312,12 +276,11 @@ TEST_CASE("monitor follows a growing log and finishes cleanly on SIGINT", "[moni
   while (rows_now() < d.expected.size() + 1 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   CHECK(rows_now() == d.expected.size() + 1);
-  ::kill(pid, SIGINT);
-  int status = 0;
-  REQUIRE(::waitpid(pid, &status, 0) == pid);
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 0);
-  const json j = json::parse(slurp(out_path));
+  ::kill(monitor.pid, SIGINT);
+  const cpsdrive::test::program_result r = cpsdrive::test::finish_program(monitor, std::chrono::seconds(30));
+  REQUIRE_FALSE(r.timed_out);
+  CHECK(r.exit_code == 0);
+  const json j = json::parse(r.out);
   CHECK(j["end"] == "stopped");
   CHECK(j["input_kind"] == "file (followed)");
   CHECK(j["records"] == d.expected.size());

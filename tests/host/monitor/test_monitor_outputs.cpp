@@ -25,6 +25,7 @@
 #include "cpsdrive/host/monitor/trajectory_png.hpp"
 #include "cpsdrive/sim/png_writer.hpp"
 #include "damaged_log.hpp"
+#include "text_files.hpp"
 
 namespace fs = std::filesystem;
 namespace fw = cpsdrive::fw;
@@ -43,17 +44,8 @@ struct temp_dir {
   ~temp_dir() { fs::remove_all(path); }
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
+using cpsdrive::host::monitor::test::lines_of;
+using cpsdrive::host::monitor::test::slurp;
 
 void write_bytes(const fs::path& p, const bytes& b) {
   std::ofstream out(p, std::ios::binary);

@@ -21,6 +21,7 @@
 #include <system_error>
 #include <thread>
 
+#include "cpsdrive/base/nearest_rank.hpp"
 #include "cpsdrive/fw/can_messages.h"
 #include "cpsdrive/fw/can_rx.h"
 #include "cpsdrive/fw/e2e.h"
@@ -369,13 +370,9 @@ latency_summary summarize(std::vector<double> rtt_us, double wall_seconds) {
   s.count = rtt_us.size();
   if (rtt_us.empty()) return s;
   std::sort(rtt_us.begin(), rtt_us.end());
-  const auto rank = [&](double q) {
-    const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(rtt_us.size())));
-    return rtt_us[std::clamp<std::size_t>(k, 1, rtt_us.size()) - 1];
-  };
-  s.p50_us = rank(0.50);
-  s.p90_us = rank(0.90);
-  s.p99_us = rank(0.99);
+  s.p50_us = base::nearest_rank(rtt_us, 0.50);
+  s.p90_us = base::nearest_rank(rtt_us, 0.90);
+  s.p99_us = base::nearest_rank(rtt_us, 0.99);
   s.min_us = rtt_us.front();
   s.max_us = rtt_us.back();
   s.mean_us = std::accumulate(rtt_us.begin(), rtt_us.end(), 0.0) / static_cast<double>(rtt_us.size());
