@@ -13,7 +13,11 @@ endif()
 if(NOT rc MATCHES "^[0-9]+$")
   message(FATAL_ERROR "the command did not fail cleanly: ${rc}")
 endif()
-if(NOT "${out}${err}" MATCHES "${EXPECT_REGEX}")
+# CMake wraps the text of a message() from a script at its own width, and where depends on the length
+# of the paths in it (the build folder's): match the text with every run of white space made one space
+# too, so a message broken across lines still matches.
+string(REGEX REPLACE "[ \t\r\n]+" " " flat "${out}${err}")
+if(NOT "${out}${err}" MATCHES "${EXPECT_REGEX}" AND NOT "${flat}" MATCHES "${EXPECT_REGEX}")
   message(FATAL_ERROR "the command failed (exit ${rc}) but its output does not match '${EXPECT_REGEX}'")
 endif()
 message(STATUS "failed as expected (exit ${rc}), output matches '${EXPECT_REGEX}'")

@@ -79,6 +79,12 @@ nlohmann::json latency_json(const hil::latency_summary& s, const std::string& pr
   return j;
 }
 
+std::string one_decimal(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", v);
+  return text;
+}
+
 const char* ecu_state_name(int s) {
   static const char* const names[] = {"BOOT",      "WAIT_HOST", "RUNNING", "SAFETY_OVERRIDE",
                                       "FAIL_SAFE", "FAULT"};
@@ -267,8 +273,13 @@ int run_hil(hil_options& o) {
   if (inproc != nullptr) {
     const host::ecu::ecu_node& n = inproc->ecu();
     const fw::ecu_app& app = n.app();
+    const hil::latency_summary turn = hil::summarise_ns(inproc->turnaround_ns());
     ecu_json = {{"steps", app.core.stats.steps},
                 {"actuations", app.core.stats.actuations},
+                {"turnaround_samples", turn.samples},
+                {"turnaround_p50_us", turn.p50_us},
+                {"turnaround_p99_us", turn.p99_us},
+                {"turnaround_max_us", turn.max_us},
                 {"boots", app.stats.boots},
                 {"overrides", app.core.safety.stats.overrides},
                 {"telemetry_records", app.stats.telemetry_records},
@@ -294,6 +305,11 @@ int run_hil(hil_options& o) {
               << 100.0 * session.availability() << " %, downtime " << j["downtime_s"].get<double>() << " s\n"
               << "  E2E errors: " << j["e2e_errors"].dump() << "\n"
               << "  safety overrides " << f.by_source[1] << ", ECU fail-safe answers " << f.by_source[2]
+              << "; ECU turnaround (last SENSOR frame in to ACTUATION out, board time) "
+              << (ecu_json.is_object() && ecu_json.contains("turnaround_p50_us")
+                      ? "p50 " + one_decimal(ecu_json["turnaround_p50_us"].get<double>()) + " us, p99 " +
+                            one_decimal(ecu_json["turnaround_p99_us"].get<double>()) + " us"
+                      : std::string("not reported (the ECU did not stop cleanly)"))
               << "\n"
               << "  collision rate " << a.collision_rate << ", behaviour similarity "
               << a.behaviour_similarity.mean << ", distance " << a.distance_m.mean << " m, speed ratio "

@@ -1,9 +1,11 @@
 // cpsdrive::host::hil the lockstep on the in-process bus (inproc_link.hpp).
 #include "cpsdrive/host/hil/inproc_link.hpp"
 
+#include <optional>
 #include <variant>
 
 #include "cpsdrive/fw/board_map.h"
+#include "cpsdrive/fw/can_messages.h"
 #include "cpsdrive/host/can/fw_frame.hpp"
 
 namespace cpsdrive::host::hil {
@@ -32,11 +34,19 @@ void keep_receiving(can::bus& b,
 }  // namespace
 
 // The ECU's CAN controller transmits onto its inproc node.
+// The ECU's turnaround: from the delivery of a step's last SENSOR frame (ENCODER_IMU) to the end of
+// the ACTUATION's transmission, board time.
 struct inproc_link::wire final : board::can_wire {
   can::bus* bus = nullptr;
   std::chrono::nanoseconds last_transmit{};
+  std::optional<std::chrono::nanoseconds> step_in;
+  std::vector<std::int64_t> turnaround_ns;
   void transmit(const fw::can_frame& f, board::cycles when) override {
     last_transmit = to_ns(when);
+    if (f.id == fw::msg_id_actuation && step_in) {
+      turnaround_ns.push_back((last_transmit - *step_in).count());
+      step_in.reset();
+    }
     bus->async_send(can::from_fw_frame(f), [](const boost::system::error_code&) {});
   }
 };
@@ -52,7 +62,10 @@ inproc_link::inproc_link(std::vector<std::uint8_t> weights) {
     // Stamped with the ECU's transmit time (board time its last bit left the controller).
     host_rx_.emplace_back(f, wire_->last_transmit);
   });
-  keep_receiving(*ecu_bus_, [this](const fw::can_frame& f, std::chrono::nanoseconds) { node_->deliver(f); });
+  keep_receiving(*ecu_bus_, [this](const fw::can_frame& f, std::chrono::nanoseconds) {
+    if (f.id == fw::msg_id_sensor_encoder_imu) wire_->step_in = to_ns(node_->now());
+    node_->deliver(f);
+  });
   medium_->reset_load();
 }
 
@@ -64,6 +77,10 @@ inproc_link::~inproc_link() {
 
 std::chrono::nanoseconds inproc_link::now() {
   return to_ns(node_->now());
+}
+
+const std::vector<std::int64_t>& inproc_link::turnaround_ns() const noexcept {
+  return wire_->turnaround_ns;
 }
 
 void inproc_link::pump() {

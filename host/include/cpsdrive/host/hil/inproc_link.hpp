@@ -30,6 +30,9 @@ class inproc_link final : public ecu_link {
 
   ecu::ecu_node& ecu() noexcept { return *node_; }
   can::medium_stats medium() const { return medium_->stats(); }
+  // The ECU's turnaround per answered step: its last SENSOR frame delivered to its ACTUATION's last bit
+  // (board time, ns).
+  const std::vector<std::int64_t>& turnaround_ns() const noexcept;
   // The ECU's UART bytes so far (telemetry).
   std::vector<std::uint8_t>& uart() noexcept { return uart_; }
 
