@@ -9,11 +9,12 @@ function(cpsdrive_add_catch_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain ${ARG_LIBS})
   cpsdrive_warnings(${name})
-  # Sanitizer builds compile test programs at -O0: a test file (Catch2's macros, many small cases) is
-  # expensive to optimise and cheap to run, and at -O0 it compiles in half the time. The code under
-  # test, in the project's libraries, keeps -O1. The hls tests instantiate the header-only kernel
-  # themselves, so they keep -O1 too (docs/testing.md, "Build time").
-  if(CPSDRIVE_SANITIZE AND NOT ARG_LABEL STREQUAL "hls")
+  # Test programs compile at -O0 in every preset: a test file (Catch2's macros, many small cases) is
+  # expensive to optimise and cheap to run; at -O0 it compiles in 0.65x the time of -O3 and 0.5x that
+  # of -O1 with the sanitizers. The code under test, in the project's libraries, keeps the preset's
+  # optimisation. The hls tests instantiate the header-only kernel themselves, so they keep it too
+  # (docs/testing.md, "Build time").
+  if(NOT ARG_LABEL STREQUAL "hls")
     target_compile_options(${name} PRIVATE -O0)
   endif()
   catch_discover_tests(${name} TEST_PREFIX "${ARG_LABEL}/" PROPERTIES LABELS ${ARG_LABEL})

@@ -19,6 +19,7 @@
 #include <optional>
 #include <sstream>
 #include <system_error>
+#include <thread>
 
 #include "cli/args.hpp"
 #include "cli/command.hpp"
@@ -186,6 +187,8 @@ int run_hil(hil_options& o) {
     }
     if (!o.quiet && global_step % 250 == 0)
       progress.update(static_cast<std::int64_t>(global_step), total_steps);
+    // In-process, board time keeps the 50 Hz by itself; --realtime also holds the wall clock to it.
+    if (inproc != nullptr && o.realtime) std::this_thread::sleep_until(start + (global_step - 1) * so.period);
     return session.step(env);
   };
   sim::evaluation_result all;
@@ -202,6 +205,9 @@ int run_hil(hil_options& o) {
   }
   all.aggregate = aggregate.summary();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.log.empty() && !bus_log.flush()) {
+    throw std::runtime_error("bus log '" + o.log + "': write failed (disk full?)");
+  }
 
   // The ECU: stopped cleanly (it writes its figures), unless it was killed.
   nlohmann::json ecu_json = nullptr;
