@@ -50,7 +50,7 @@ add_library(cpsdrive_host_hil STATIC src/hil/step_frames.cpp src/hil/actuation.c
   src/hil/socketcan_link.cpp src/hil/inproc_link.cpp src/hil/ecu_child.cpp
   src/hil/raw_step_ping_pong.cpp)
 target_include_directories(cpsdrive_host_hil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cpsdrive_host_hil PUBLIC cpsdrive_host_can cpsdrive_host_ecu cpsdrive_sim_env cpsdrive_base)
+target_link_libraries(cpsdrive_host_hil PUBLIC cpsdrive_host_can cpsdrive_host_can_board cpsdrive_host_ecu cpsdrive_sim_env cpsdrive_base)
 cpsdrive_warnings(cpsdrive_host_hil)
 target_link_libraries(cpsdrive PRIVATE cpsdrive_host_hil)
 target_compile_definitions(cpsdrive PRIVATE CPSDRIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -58,7 +58,8 @@ target_compile_definitions(cpsdrive PRIVATE CPSDRIVE_SOURCE_DIR="${PROJECT_SOURC
 # `cpsdrive-ecu`: the ECU board as a process of its own on SocketCAN (ecu/, docs/hil.md). Built beside
 # `cpsdrive`, which starts it for `cpsdrive hil`.
 add_executable(cpsdrive-ecu ecu/main.cpp ecu/ecu_process.cpp ecu/uart_outputs.cpp)
-target_link_libraries(cpsdrive-ecu PRIVATE cpsdrive_host_ecu cpsdrive_host_can cpsdrive_host_cli_args cpsdrive_base)
+target_link_libraries(cpsdrive-ecu PRIVATE cpsdrive_host_ecu cpsdrive_host_can cpsdrive_host_monitor cpsdrive_host_cli_args
+  cpsdrive_base)
 target_compile_definitions(cpsdrive-ecu PRIVATE
   CPSDRIVE_DEFAULT_WEIGHTS="${CMAKE_CURRENT_SOURCE_DIR}/weights/default16.img")
 cpsdrive_warnings(cpsdrive-ecu)

@@ -87,23 +87,19 @@ void enter_fail_safe(ecu_core* e) {
   }
 }
 
-// Controlled braking in lane: the fail-safe command, from the last known ego state. The lateral offset
-// is measured from the road's centre, not the lane's, so the law holds the offset the car had when the
-// fail-safe began (its lane) instead of steering to 0 (the road centre, across the lanes): steer
-// against the drift from there (0.001 of the half width) and the heading error (0.002 rad), 0.3 per
-// full offset and 1 per radian, at most 0.2 of full lock, while it slows down.
+// Controlled braking in lane: the fail-safe command, from the last known ego state, holding the
+// lateral offset of its first command (ecu_fail_safe_steer_milli).
 void fail_safe_controls(ecu_core* e, int16_t* steer, int16_t* throttle, int16_t* brake) {
-  int32_t s = 0;
+  int16_t s = 0;
   if (e->have_last) {
     const int32_t lat = e->last.ego.lateral_offset;
     if (!e->fail_safe_held) {
       e->fail_safe_lateral = lat;
       e->fail_safe_held = true;
     }
-    const int32_t heading_mrad = e->last.ego.heading_error * 2;
-    s = -((lat - e->fail_safe_lateral) * 3 / 10 + heading_mrad);
+    s = ecu_fail_safe_steer_milli(lat, e->fail_safe_lateral, e->last.ego.heading_error);
   }
-  *steer = clamp16(s, -200, 200);
+  *steer = s;
   *throttle = 0;
   *brake = e->config.fail_safe_brake_milli;
 }
@@ -276,6 +272,11 @@ void ecu_action_controls(const ecu_action_levels* levels, uint8_t action, int16_
   *steer = s == 0 ? levels->steer_milli : (s == 1 ? 0 : static_cast<int16_t>(-levels->steer_milli));
   *throttle = l == 0 ? 0 : (l == 1 ? levels->hold_milli : levels->accel_milli);
   *brake = l == 0 ? levels->brake_milli : 0;
+}
+
+int16_t ecu_fail_safe_steer_milli(int32_t lateral_raw, int32_t held_lateral_raw, int32_t heading_raw) {
+  const int32_t heading_mrad = heading_raw * 2;
+  return clamp16(-((lateral_raw - held_lateral_raw) * 3 / 10 + heading_mrad), -200, 200);
 }
 
 void ecu_core_init(ecu_core* e, const ecu_config* config, const ecu_ports* ports, uint32_t now_ms) {

@@ -33,6 +33,7 @@
 #include "cpsdrive/host/hil/hil_session.hpp"
 #include "cpsdrive/host/hil/inproc_link.hpp"
 #include "cpsdrive/host/hil/socketcan_link.hpp"
+#include "cpsdrive/host/monitor/record_format.hpp"
 #include "cpsdrive/sim/evaluation.hpp"
 
 namespace cpsdrive::cli {
@@ -84,12 +85,6 @@ std::string one_decimal(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f", v);
   return text;
-}
-
-const char* ecu_state_name(int s) {
-  static const char* const names[] = {"BOOT",      "WAIT_HOST", "RUNNING", "SAFETY_OVERRIDE",
-                                      "FAIL_SAFE", "FAULT"};
-  return s >= 0 && s < 6 ? names[s] : "unknown";
 }
 
 void write_actions_csv(const std::string& path, const std::vector<hil::step_record>& records) {
@@ -259,7 +254,9 @@ int run_hil(hil_options& o) {
   j["longest_outage_s"] = static_cast<double>(f.longest_outage_steps) * 0.020;
   j["frames_sent"] = f.frames_sent;
   j["frames_received"] = f.frames_received;
-  j["ecu_last_state"] = ecu_state_name(f.ecu_state);
+  j["ecu_last_state"] = f.ecu_state < 0
+                            ? std::string("unknown")
+                            : host::monitor::ecu_state_name(static_cast<std::uint8_t>(f.ecu_state));
   j["ecu_inference_us_max"] = f.ecu_inference_us_max;
   j["collision_rate"] = a.collision_rate;
   j["behaviour_similarity"] = a.behaviour_similarity.mean;

@@ -1,8 +1,6 @@
 // cpsdrive-ecu: the real-time loop (ecu_process.hpp).
 #include "ecu_process.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <boost/asio/error.hpp>
 #include <boost/asio/io_context.hpp>
@@ -12,6 +10,7 @@
 #include "cpsdrive/fw/can_messages.h"
 #include "cpsdrive/host/can/socketcan_bus.hpp"
 #include "cpsdrive/host/ecu/ecu_node.hpp"
+#include "cpsdrive/host/monitor/record_format.hpp"
 
 namespace cpsdrive::ecu_app {
 namespace {
@@ -23,17 +22,7 @@ constexpr board::cycles max_lead = 5 * cpsdrive::fw::board::cpu_hz / 1000;     /
 constexpr std::chrono::microseconds idle_wait{1000};
 constexpr board::cycles drain_time = 20 * cpsdrive::fw::board::cpu_hz / 1000;  // 20 ms
 
-std::chrono::nanoseconds realtime_now() {
-  timespec ts{};
-  ::clock_gettime(CLOCK_REALTIME, &ts);
-  return std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec);
-}
-
-const char* state_name(int s) {
-  static const char* const names[] = {"BOOT",      "WAIT_HOST", "RUNNING", "SAFETY_OVERRIDE",
-                                      "FAIL_SAFE", "FAULT"};
-  return s >= 0 && s < 6 ? names[s] : "?";
-}
+using host::can::realtime_now;
 
 // The controller's transmissions go straight to the socket.
 struct socket_wire final : board::can_wire {
@@ -53,7 +42,8 @@ struct socket_wire final : board::can_wire {
 
 void print_status(const host::ecu::ecu_node& node, const process_figures& fig) {
   const fw::ecu_app& a = node.app();
-  std::cerr << "cpsdrive-ecu: state " << state_name(static_cast<int>(a.core.state)) << ", steps "
+  std::cerr << "cpsdrive-ecu: state "
+            << host::monitor::ecu_state_name(static_cast<std::uint8_t>(a.core.state)) << ", steps "
             << a.core.stats.steps << ", actuations " << a.core.stats.actuations << ", overrides "
             << a.core.safety.stats.overrides << ", frames in/out " << fig.frames_in << "/" << fig.frames_out
             << ", boots " << a.stats.boots << std::endl;
@@ -93,7 +83,7 @@ process_figures run_ecu_process(const process_options& options, uart_outputs& ua
   socket_wire wire;
   wire.bus = &bus;
   wire.fig = &fig;
-  host::ecu::ecu_node node(options.weights, wire);
+  host::ecu::ecu_node node(options.weights, &wire);
 
   const std::chrono::nanoseconds t0 = realtime_now();
   const auto board_at = [&](std::chrono::nanoseconds t) {

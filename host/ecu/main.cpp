@@ -20,6 +20,7 @@
 #include "cpsdrive/base/atomic_file.hpp"
 #include "cpsdrive/base/nearest_rank.hpp"
 #include "cpsdrive/host/ecu/ecu_node.hpp"
+#include "cpsdrive/host/monitor/record_format.hpp"
 #include "ecu_process.hpp"
 
 namespace {
@@ -99,9 +100,7 @@ nlohmann::json figures_json(const ecu_app::process_figures& f, const std::string
   j["turnaround_p50_us"] = pct(0.5);
   j["turnaround_p99_us"] = pct(0.99);
   j["turnaround_max_us"] = t.empty() ? 0.0 : static_cast<double>(t.back()) / 1000.0;
-  static const char* const states[] = {"BOOT",      "WAIT_HOST", "RUNNING", "SAFETY_OVERRIDE",
-                                       "FAIL_SAFE", "FAULT"};
-  j["final_state"] = f.final_state >= 0 && f.final_state < 6 ? states[f.final_state] : "?";
+  j["final_state"] = host::monitor::ecu_state_name(static_cast<std::uint8_t>(f.final_state));
   return j;
 }
 

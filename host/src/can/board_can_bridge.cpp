@@ -8,17 +8,22 @@
 
 namespace cpsdrive::host::can {
 
-board_can_bridge::board_can_bridge(board::sja1000_model& model, bus& host_bus)
+board_can_bridge::board_can_bridge(board::sja1000_model& model, bus& host_bus, delivery deliver)
     : model_(model), bus_(host_bus), state_(std::make_shared<shared>()) {
   state_->model = &model_;
   state_->host_bus = &bus_;
+  state_->deliver = std::move(deliver);
   model_.attach_wire(this);
   std::shared_ptr<shared> s = state_;
   receive_each_message(
       bus_,
       [s](const fw::can_frame& f, std::chrono::nanoseconds) {
         if (s->model == nullptr) return false;
-        s->model->deliver(f);
+        if (s->deliver) {
+          s->deliver(f);
+        } else {
+          s->model->deliver(f);
+        }
         ++s->stats.to_board;
         return true;
       },
@@ -32,6 +37,7 @@ board_can_bridge::board_can_bridge(board::sja1000_model& model, bus& host_bus)
 board_can_bridge::~board_can_bridge() {
   model_.attach_wire(nullptr);
   state_->model = nullptr;
+  state_->deliver = nullptr;
   state_->host_bus = nullptr;
   bus_.cancel();
 }

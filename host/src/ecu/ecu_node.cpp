@@ -52,11 +52,11 @@ std::vector<std::uint8_t> read_checked_weights(const std::filesystem::path& path
   return bytes;
 }
 
-ecu_node::ecu_node(std::vector<std::uint8_t> weights, board::can_wire& wire) {
+ecu_node::ecu_node(std::vector<std::uint8_t> weights, board::can_wire* wire) {
   board::ecu_board_options options;
   options.weights = std::move(weights);
   board_ = std::make_unique<board::ecu_board>(options);
-  board_->can().attach_wire(&wire);
+  board_->can().attach_wire(wire);
   runner_ = std::make_unique<board::hosted_ecu>(*board_);
   fw::message_rx_init(&wheel_rx_, 14);
 }

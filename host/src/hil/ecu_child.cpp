@@ -1,8 +1,8 @@
 // cpsdrive::host::hil cpsdrive-ecu as a child process (ecu_child.hpp).
 #include "cpsdrive/host/hil/ecu_child.hpp"
 
-#include <signal.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -51,8 +51,9 @@ ecu_child::ecu_child(const std::string& program, const std::vector<std::string>&
   if (n == static_cast<ssize_t>(sizeof err)) {
     ::waitpid(pid_, nullptr, 0);
     reaped_ = true;
-    throw std::runtime_error("cannot start the ECU '" + program + "': " + std::strerror(err) +
-                             " (build it: cmake --build build/default --target cpsdrive-ecu, or give --ecu PATH)");
+    throw std::runtime_error(
+        "cannot start the ECU '" + program + "': " + std::strerror(err) +
+        " (build it: cmake --build build/default --target cpsdrive-ecu, or give --ecu PATH)");
   }
 }
 

@@ -2,7 +2,6 @@
 #include "cpsdrive/host/hil/inproc_link.hpp"
 
 #include <optional>
-#include <variant>
 
 #include "cpsdrive/fw/board_map.h"
 #include "cpsdrive/fw/can_messages.h"
@@ -21,50 +20,31 @@ std::chrono::nanoseconds to_ns(board::cycles c) {
   return std::chrono::nanoseconds(static_cast<std::int64_t>(c) * ns_per_cycle);
 }
 
-// Keeps one receive pending on a node and hands each frame of the message set to on_frame.
-void keep_receiving(can::bus& b,
-                    std::function<void(const fw::can_frame&, std::chrono::nanoseconds)> on_frame) {
-  can::receive_each(b, [on_frame](const can::frame& f) {
-    const auto m = can::to_fw_frame(f);
-    if (const auto* fw_frame = std::get_if<fw::can_frame>(&m)) on_frame(*fw_frame, f.timestamp);
-    return true;
-  });
-}
-
 }  // namespace
-
-// The ECU's CAN controller transmits onto its inproc node.
-// The ECU's turnaround: from the delivery of a step's last SENSOR frame (ENCODER_IMU) to the end of
-// the ACTUATION's transmission, board time.
-struct inproc_link::wire final : board::can_wire {
-  can::bus* bus = nullptr;
-  std::chrono::nanoseconds last_transmit{};
-  std::optional<std::chrono::nanoseconds> step_in;
-  std::vector<std::int64_t> turnaround_ns;
-  void transmit(const fw::can_frame& f, board::cycles when) override {
-    last_transmit = to_ns(when);
-    if (f.id == fw::msg_id_actuation && step_in) {
-      turnaround_ns.push_back((last_transmit - *step_in).count());
-      step_in.reset();
-    }
-    bus->async_send(can::from_fw_frame(f), [](const boost::system::error_code&) {});
-  }
-};
 
 inproc_link::inproc_link(std::vector<std::uint8_t> weights) {
   medium_ = std::make_unique<can::inproc_medium>(io_);
   host_ = medium_->attach("host");
   ecu_bus_ = medium_->attach("ecu");
-  wire_ = std::make_unique<wire>();
-  wire_->bus = ecu_bus_.get();
-  node_ = std::make_unique<ecu::ecu_node>(std::move(weights), *wire_);
-  keep_receiving(*host_, [this](const fw::can_frame& f, std::chrono::nanoseconds) {
-    // Stamped with the ECU's transmit time (board time its last bit left the controller).
-    host_rx_.emplace_back(f, wire_->last_transmit);
-  });
-  keep_receiving(*ecu_bus_, [this](const fw::can_frame& f, std::chrono::nanoseconds) {
-    if (f.id == fw::msg_id_sensor_encoder_imu) wire_->step_in = to_ns(node_->now());
-    node_->deliver(f);
+  node_ = std::make_unique<ecu::ecu_node>(std::move(weights), nullptr);
+  // The board's controller on the ECU's node, frames delivered through the ECU node (its wheel and
+  // IMU follow them); the step's last SENSOR frame starts the ECU's turnaround.
+  bridge_ = std::make_unique<can::board_can_bridge>(node_->board().can(), *ecu_bus_,
+                                                    [this](const fw::can_frame& f) {
+                                                      if (f.id == fw::msg_id_sensor_encoder_imu)
+                                                        step_in_ = now();
+                                                      node_->deliver(f);
+                                                    });
+  can::receive_each_message(*host_, [this](const fw::can_frame& f, std::chrono::nanoseconds) {
+    // Stamped with the ECU's transmit time (board time its last bit left the controller): one frame
+    // leaves per 20 us slice at most, and the host takes it in the same slice.
+    const std::chrono::nanoseconds at = to_ns(bridge_->stats().last_transmit);
+    if (f.id == fw::msg_id_actuation && step_in_) {
+      turnaround_ns_.push_back((at - *step_in_).count());
+      step_in_.reset();
+    }
+    host_rx_.emplace_back(f, at);
+    return true;
   });
   medium_->reset_load();
 }
@@ -80,7 +60,7 @@ std::chrono::nanoseconds inproc_link::now() {
 }
 
 const std::vector<std::int64_t>& inproc_link::turnaround_ns() const noexcept {
-  return wire_->turnaround_ns;
+  return turnaround_ns_;
 }
 
 void inproc_link::pump() {

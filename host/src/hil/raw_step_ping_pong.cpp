@@ -1,13 +1,14 @@
 // cpsdrive::host::hil the raw, step-shaped SocketCAN ping-pong (raw_step_ping_pong.hpp).
 #include "cpsdrive/host/hil/raw_step_ping_pong.hpp"
 
+#include "cpsdrive/host/can/socketcan_bus.hpp"
+
 #include <linux/can.h>
 #include <linux/can/raw.h>
 #include <net/if.h>
 #include <sys/socket.h>
 #include <sys/time.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -24,9 +25,7 @@ constexpr canid_t first_sensor_id = 0x110, answer_id = 0x100;
 constexpr int frames_per_step = 5;
 
 std::int64_t realtime_ns() {
-  timespec ts{};
-  ::clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000LL + ts.tv_nsec;
+  return can::realtime_now().count();
 }
 
 struct raw_socket {

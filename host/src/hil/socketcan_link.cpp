@@ -1,20 +1,10 @@
 // cpsdrive::host::hil the lockstep over SocketCAN (socketcan_link.hpp).
 #include "cpsdrive/host/hil/socketcan_link.hpp"
 
-#include <time.h>
-
 #include <thread>
 
 namespace cpsdrive::host::hil {
-namespace {
-
-std::chrono::nanoseconds realtime_now() {
-  timespec ts{};
-  ::clock_gettime(CLOCK_REALTIME, &ts);
-  return std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec);
-}
-
-}  // namespace
+using can::realtime_now;
 
 socketcan_link::socketcan_link(const std::string& interface) : interface_(interface) {
   can::socketcan_options options;

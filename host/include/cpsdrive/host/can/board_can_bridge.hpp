@@ -26,6 +26,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 
 #include "cpsdrive/board/sja1000_model.hpp"
@@ -46,8 +47,11 @@ struct board_bridge_stats {
 class board_can_bridge final : public board::can_wire {
  public:
   // Attaches to the model (as its wire) and starts receiving from the bus. Both must outlive the
-  // bridge; the bus's io_context runs the receive handlers.
-  board_can_bridge(board::sja1000_model& model, bus& host_bus);
+  // bridge; the bus's io_context runs the receive handlers. A frame from the bus goes to `deliver`
+  // when given (a caller that delivers it to the model itself, with work of its own: the ECU node
+  // drives the wheel from it), else straight to model.deliver().
+  using delivery = std::function<void(const fw::can_frame&)>;
+  board_can_bridge(board::sja1000_model& model, bus& host_bus, delivery deliver = {});
   // Detaches from the model and cancels the pending receive (its handler may run later, harmlessly).
   ~board_can_bridge() override;
   board_can_bridge(const board_can_bridge&) = delete;
@@ -62,6 +66,7 @@ class board_can_bridge final : public board::can_wire {
   // What the bus's pending handlers share with the bridge, so they may outlive it.
   struct shared {
     board::sja1000_model* model = nullptr;  // nullptr once the bridge is gone
+    delivery deliver;
     bus* host_bus = nullptr;
     std::deque<fw::can_frame> outbox;  // transmitted by the model, not yet handed to the bus
     bool sending = false;

@@ -45,6 +45,10 @@ struct socketcan_syscalls {
   static socketcan_syscalls standard();
 };
 
+// CLOCK_REALTIME now: the clock of the kernel's receive timestamps (SO_TIMESTAMPNS) and of candump's
+// logs, so a time read here and a frame's timestamp can be subtracted.
+std::chrono::nanoseconds realtime_now() noexcept;
+
 class socketcan_bus final : public bus {
  public:
   // Opens and binds the socket. Throws std::system_error whose what() names the interface and the

@@ -41,7 +41,9 @@ struct ecu_node_stats {
 
 class ecu_node {
  public:
-  ecu_node(std::vector<std::uint8_t> weights, board::can_wire& wire);
+  // wire: what carries the CAN controller's frames; nullptr when the caller attaches one to
+  // board().can() itself (board_can_bridge does, and must then go before the node).
+  ecu_node(std::vector<std::uint8_t> weights, board::can_wire* wire);
   ecu_node(const ecu_node&) = delete;
   ecu_node& operator=(const ecu_node&) = delete;
   ~ecu_node();

@@ -1,6 +1,7 @@
 // cpsdrive::host::hil cpsdrive-ecu as a child process of `cpsdrive hil`: started with fork and exec (its
-// stderr is ours; it gets SIGTERM when the host dies, PR_SET_PDEATHSIG, so no ECU is left behind), signalled (SIGUSR1: the board's reset switch; SIGKILL: a crashed ECU, for the fault
-// tests), stopped with SIGTERM and waited for (SIGKILL after a grace period). Part of host/.
+// stderr is ours; it gets SIGTERM when the host dies, PR_SET_PDEATHSIG, so no ECU is left behind), signalled
+// (SIGUSR1: the board's reset switch; SIGKILL: a crashed ECU, for the fault tests), stopped with SIGTERM and
+// waited for (SIGKILL after a grace period). Part of host/.
 #pragma once
 
 #include <sys/types.h>

@@ -132,6 +132,13 @@ struct ecu_core {
   ecu_stats stats;
 };
 
+// The fail-safe's steering in 0.001 of full lock, from SENSOR_EGO raw values (lateral offset in 0.001
+// of the half width, heading error in 0.002 rad): against the drift from the held offset (the one the
+// car had when the fail-safe began: the offset is measured from the road's centre, so holding it holds
+// the lane) and against the heading error, 0.3 per full offset and 1 per radian, at most 0.2. The host
+// applies the same law when the ECU misses a deadline (host/src/hil/actuation.cpp).
+int16_t ecu_fail_safe_steer_milli(int32_t lateral_raw, int32_t held_lateral_raw, int32_t heading_raw);
+
 void ecu_core_init(ecu_core* e, const ecu_config* config, const ecu_ports* ports, uint32_t now_ms);
 // End of boot: the network was loaded into the accelerator (WAIT_HOST) or not (FAULT).
 void ecu_core_boot_done(ecu_core* e, bool network_loaded, uint32_t now_ms);
