@@ -23,6 +23,10 @@ include(CpsdriveTesting)
 add_subdirectory(base)
 add_subdirectory(hls)
 add_subdirectory(sim)
+if(CPSDRIVE_RTL AND NOT CPSDRIVE_FUZZ)
+  include(CpsdriveVerilator)
+  add_subdirectory(rtl)  # before firmware/: the board's co-simulation wrappers link the Verilated models
+endif()
 add_subdirectory(firmware)
 add_subdirectory(host)
 

@@ -11,3 +11,9 @@ option(CPSDRIVE_WERROR "Treat warnings in project code as errors" ON)
 # this at the folder that holds ap_fixed.h, and the same kernel is built against the real type.
 set(CPSDRIVE_AP_FIXED_INCLUDE_DIR "" CACHE PATH
     "Folder holding Xilinx ap_fixed.h; when set, the HLS kernel uses ap_fixed instead of cpsdrive's native type")
+
+# The board's peripherals in Verilog (rtl/), Verilated and co-simulated under the firmware drivers.
+# Off in the sanitizer preset (Verilator's generated C++ is third-party code and slow to compile
+# instrumented; the wrappers around it are exercised by the default preset's tests) and in the fuzz
+# build (nothing there uses it).
+option(CPSDRIVE_RTL "Verilate rtl/ and build the RTL co-simulation (needs verilator)" ON)

@@ -5,6 +5,7 @@
 #   drivers/<part>/        one register-level driver per peripheral (portable)
 #   app/                   the control application: observation, safety monitor, state machine, telemetry
 #   board/<part>/          the peripheral models, the accelerator model, the rv32 core (host-only)
+#   board/cosim/           the Verilated RTL of rtl/ behind the same register interface (host-only)
 #   rv32/                  the bare-metal rv32imc images: startup, linker scripts, budgets, QEMU check
 # The portable parts build twice: natively for the hosted build (CPSDRIVE_FW_HOSTED, tests and the
 # emulated ECU) and for rv32 (rv32/, from the same sources).
@@ -64,6 +65,9 @@ add_subdirectory(board/core)
 foreach(part uart16550 sja1000 intc timer wdt gpio qei imu accel rv32)
   add_subdirectory(board/${part})
 endforeach()
+if(TARGET cpsdrive_rtl_models)
+  add_subdirectory(board/cosim)  # the Verilated RTL behind the models' register interface
+endif()
 add_subdirectory(app)
 add_subdirectory(board/ecu)  # the assembled ECU board: every model mapped, the firmware on top
 add_subdirectory(rv32)

@@ -114,7 +114,7 @@ void ecu_node::drive_vehicle_signals(const fw::can_frame& f) {
   // the last step's rate (so the encoder's velocity capture, every 10 ms, sees a steady speed and not
   // a 20-odd-edge jump every 20 ms), and is put right at each frame: moved forward to the frame's count
   // when it lags, held while it leads (a slowing wheel never turns backwards).
-  board::qei_model& qei = board_->qei();
+  board::encoder_device& qei = board_->qei();
   if (qei.position() < wheel_counts_) qei.move_to(wheel_counts_);
   qei.set_velocity(delta > 0 ? static_cast<double>(delta) / control_period_s : 0.0);
   board_->imu().set_sample(m.accel_long_mps2, m.accel_lat_mps2, m.yaw_rate_radps);

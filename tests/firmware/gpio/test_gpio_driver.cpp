@@ -5,24 +5,27 @@
 
 #include "../intc/intc_rig.hpp"
 #include "cpsdrive/board/board_bus.hpp"
-#include "cpsdrive/board/gpio_model.hpp"
 #include "cpsdrive/board/hosted_cpu.hpp"
 #include "cpsdrive/board/intc_model.hpp"
 #include "cpsdrive/fw/board_map.h"
 #include "cpsdrive/fw/drivers/gpio.h"
 #include "cpsdrive/fw/drivers/intc.h"
 #include "cpsdrive/fw/hal/cpu.h"
+#include "gpio_target.hpp"
 
 namespace fw = cpsdrive::fw;
 using cpsdrive::board::board_bus;
-using cpsdrive::board::gpio_model;
 using cpsdrive::board::hosted_cpu;
 using cpsdrive::board::intc_model;
 
 namespace {
 
-struct board : cpsdrive::board::test::intc_rig<gpio_model> {
-  gpio_model& io = model;
+// Long enough for a switch's change to reach the registers: the RTL debounces its inputs for 1 ms
+// (gpio_rtl::input_latency); the model, which has no contacts to bounce, sees it at once.
+constexpr cpsdrive::board::cycles switch_settle = 200000;  // 2 ms
+
+struct board : cpsdrive::board::test::intc_rig<gpio_under_test> {
+  gpio_under_test& io = model;
   fw::gpio g{};
 
   board() : intc_rig(fw::board::gpio_base, fw::board::irq_gpio) {}
@@ -36,10 +39,15 @@ struct board : cpsdrive::board::test::intc_rig<gpio_model> {
     fw::hal::irq_enable();
   }
 
-  // The host flips switches; the firmware notices at its next bus step.
+  // The host flips switches; the firmware notices once the change is through the input's debouncer.
   void switches(std::uint32_t bits) {
     io.set_inputs(bits);
-    cpu.spend(100);
+    cpu.spend(switch_settle);
+  }
+  // A switch set before the board boots, held long enough to be through the debouncer at boot.
+  void held_at_boot(std::uint32_t bits) {
+    io.set_inputs(bits);
+    bus.advance_to(bus.now() + switch_settle);
   }
 };
 
@@ -48,7 +56,7 @@ struct board : cpsdrive::board::test::intc_rig<gpio_model> {
 TEST_CASE("gpio_init configures LEDs as outputs switches as inputs and the channel-2 interrupt",
           "[gpio][driver]") {
   board b;
-  b.io.set_inputs(0x40);  // a DIP switch already on
+  b.held_at_boot(0x40);  // a DIP switch already on
   b.cpu.run([&] { fw::gpio_init(&b.g, fw::board::gpio_base); });
   CHECK(b.io.read(fw::gpio_reg_tri, 4) == 0);
   CHECK(b.io.read(fw::gpio_reg_tri2, 4) == 0xFF);
@@ -97,7 +105,7 @@ TEST_CASE("gpio reports each reset switch press once", "[gpio][driver]") {
 
 TEST_CASE("gpio DIP switch changes and a switch held at boot are not presses", "[gpio][driver]") {
   board b;
-  b.io.set_inputs(0x01);  // the reset switch held while the board boots
+  b.held_at_boot(0x01);  // the reset switch held while the board boots
   b.cpu.run([&] {
     b.boot();
     b.switches(0x03);  // a DIP switch flipped, reset switch still held

@@ -6,10 +6,10 @@
 
 #include "cpsdrive/board/board_bus.hpp"
 #include "cpsdrive/board/hosted_cpu.hpp"
-#include "cpsdrive/board/qei_model.hpp"
 #include "cpsdrive/fw/board_map.h"
 #include "cpsdrive/fw/drivers/qei.h"
 #include "cpsdrive/fw/hal/cpu.h"
+#include "qei_target.hpp"
 
 namespace qei_test {
 
@@ -22,7 +22,7 @@ inline constexpr std::uint32_t wheel_um = 1947787;  // 2 pi 0.31 m, the vehicle'
 
 struct bench {
   cpsdrive::board::board_bus bus;
-  cpsdrive::board::qei_model model{256};  // 1024 ticks per revolution
+  qei_under_test model{256};  // 1024 ticks per revolution (the model, or the RTL: qei_target.hpp)
   cpsdrive::board::hosted_cpu cpu{bus};
   fw::qei q{};
 
@@ -50,6 +50,11 @@ struct bench {
       fw::hal::wait_for_interrupt();
     }
   }
+
+  // A pin change reaches the decoder's registers through the input synchronizer and glitch filter: a
+  // few cycles in the RTL (qei_rtl::input_latency), none in the model. A reading taken as the wheel
+  // stops waits that long first.
+  void settle() { bus.advance_to(bus.now() + 100); }
 
   // After a host-side change of the wheel: an advance makes the bus ask the models for their next
   // event again (it caches it between accesses).

@@ -10,17 +10,26 @@
 
 using namespace qei_test;
 
+// The wheel turns at 16 revolutions per second (the vehicle's wheel at 31 m/s, the platoon's speed), so
+// five revolutions take 312.5 ms. A reading is taken 10 us away from the edge a run ends on (a tick lasts
+// 61 us): the wheel's position is then one tick, not "just reached or just left", for the model and the
+// RTL alike (whose edges pass a synchronizer first).
+constexpr double wheel_ticks_per_s = 16 * 1024.0;
+constexpr cycles five_revolutions = 3125 * ms / 10;
+constexpr cycles off_edge = 1000;
+
 TEST_CASE("qei driver odometry after N revolutions equals N circumferences", "[qei][driver]") {
   for (const std::uint32_t circumference : {wheel_um, 2000000u}) {
     bench b;
     const fw::qei_config cfg = bench::config(fw::qei_mode_x4, circumference);
-    b.model.set_velocity(4096.0);  // 4 revolutions per second
+    b.model.set_velocity(wheel_ticks_per_s);
     b.cpu.run([&] {
       REQUIRE(fw::qei_init(&b.q, &cfg));
       fw::hal::irq_enable();
-      b.idle_until(1250 * ms);  // 5 revolutions
+      b.idle_until(five_revolutions + off_edge);
     });
     b.model.set_velocity(0.0);
+    b.settle();
     REQUIRE(b.model.position() == 5 * 1024);
     std::int64_t mm = 0;
     b.cpu.run([&] {
@@ -29,16 +38,17 @@ TEST_CASE("qei driver odometry after N revolutions equals N circumferences", "[q
     });
     CHECK(mm == 5 * static_cast<std::int64_t>(circumference) / 1000);  // 9738 and 10000 mm
     CHECK(b.q.revolutions == 5);
-    CHECK(b.q.stats.captures >= 124);  // the capture interrupt kept the odometry up to date
+    CHECK(b.q.stats.captures >= 31);  // the capture interrupt kept the odometry up to date
 
     // The same way back: the distance returns to 0.
-    b.model.set_velocity(-4096.0);
+    b.model.set_velocity(-wheel_ticks_per_s);
     b.host_sync();
     b.cpu.run([&] {
       fw::hal::irq_enable();
-      b.idle_until(b.bus.now() + 1250 * ms);
+      b.idle_until(b.bus.now() + five_revolutions - 2 * off_edge);
     });
     b.model.set_velocity(0.0);
+    b.settle();
     REQUIRE(b.model.position() == 0);
     b.cpu.run([&] { mm = fw::qei_distance_mm(&b.q); });
     CHECK(mm == 0);
@@ -52,15 +62,16 @@ TEST_CASE("qei driver odometry is wrap-safe across the 32-bit count", "[qei][dri
   b.cpu.run([&] { REQUIRE(fw::qei_init(&b.q, &cfg)); });
   // A debugger presets COUNT just below the signed wrap; the trip is zeroed there.
   REQUIRE(b.bus.write(fw::board::qei_base + fw::qei_reg_count, 0x7FFFF000u, 4));
-  b.model.set_velocity(4096.0);
+  b.model.set_velocity(wheel_ticks_per_s);
   b.host_sync();
   std::int64_t mm = -1;
   std::int32_t count = 0;
   b.cpu.run([&] {
     fw::qei_odometry_reset(&b.q);
     fw::hal::irq_enable();
-    b.idle_until(b.bus.now() + 1250 * ms);
+    b.idle_until(b.bus.now() + five_revolutions + off_edge);
     b.model.set_velocity(0.0);
+    b.settle();
     mm = fw::qei_distance_mm(&b.q);
     count = fw::qei_read_count(&b.q);
   });
@@ -94,28 +105,28 @@ TEST_CASE("qei driver calls the revolution callback once per index interrupt", "
   fw::qei_config cfg = bench::config();
   cfg.on_revolution = on_revolution;
   cfg.user = &log;
-  b.model.set_velocity(10240.0);  // 10 revolutions per second: an index every 100 ms
+  b.model.set_velocity(20480.0);  // 20 revolutions per second: an index every 50 ms
   b.cpu.run([&] {
     REQUIRE(fw::qei_init(&b.q, &cfg));
     fw::hal::irq_enable();
-    b.idle_until(750 * ms);
+    b.idle_until(375 * ms);
   });
   REQUIRE(log.revolutions.size() == 7);
   for (std::size_t k = 0; k < 7; ++k) {
     CHECK(log.revolutions[k] == static_cast<std::int32_t>(k + 1));
     CHECK(log.directions[k] == 1);
     // Called from the interrupt the index raised: within a few register accesses of it.
-    const cycles index_time = (k + 1) * 100 * ms;
+    const cycles index_time = (k + 1) * 50 * ms;
     CHECK(log.when[k] >= index_time);
     CHECK(log.when[k] - index_time < 200);
   }
   CHECK(b.q.stats.index_events == 7);
 
-  b.model.set_velocity(-10240.0);  // 7680 -> 4608: leaves the lines at 7168, 6144 and 5120
+  b.model.set_velocity(-20480.0);  // 7680 -> 4608: leaves the lines at 7168, 6144 and 5120
   b.host_sync();
   b.cpu.run([&] {
     fw::hal::irq_enable();
-    b.idle_until(b.bus.now() + 300 * ms);
+    b.idle_until(b.bus.now() + 150 * ms);
   });
   REQUIRE(log.revolutions.size() == 10);
   CHECK(log.revolutions[7] == 6);

@@ -1,7 +1,8 @@
 // The 16550 driver running on the 16550 model through the hosted processor: the model mapped where
 // the ECU board has it, its interrupt output on the processor's external input, the driver's ISR as
 // the trap handler. Transmit and receive are interrupt-driven for real: the processor only takes
-// the interrupt between register accesses or while it sleeps in wait_for_interrupt.
+// the interrupt between register accesses or while it sleeps in wait_for_interrupt. The same tests run
+// on the Verilated RTL (label rtl, uart16550_target.hpp).
 #include <catch2/catch.hpp>
 
 #include <cstdint>
@@ -10,10 +11,10 @@
 
 #include "cpsdrive/board/board_bus.hpp"
 #include "cpsdrive/board/hosted_cpu.hpp"
-#include "cpsdrive/board/uart16550_model.hpp"
 #include "cpsdrive/fw/board_map.h"
 #include "cpsdrive/fw/drivers/uart16550.h"
 #include "cpsdrive/fw/hal/cpu.h"
+#include "uart16550_target.hpp"
 
 namespace bd = cpsdrive::board;
 namespace fw = cpsdrive::fw;
@@ -26,6 +27,9 @@ constexpr std::uint32_t baud = 115200;
 // 100 MHz / (16 * 115200) = 54.25: divisor 54, a bit of 864 cycles, an 8N1 character of 8640.
 constexpr bd::cycles char_time = 10 * 16 * 54;
 constexpr unsigned IER = 1, IIR = 2, LCR = 3, MCR = 4, LSR = 5, SCR = 7;
+// A character is in the RX FIFO when its stop bit ends (the model), or a few cycles later, once the
+// RTL's receiver has it through its synchronizer; a test that looks right then waits this much more.
+constexpr bd::cycles receiver_latency = 100;
 // Every wait loop in these tests has a bound, so a driver that stops making progress fails the
 // test instead of hanging it.
 constexpr int max_wakeups = 200000;
@@ -42,7 +46,7 @@ std::vector<std::uint8_t> bytes_of(const std::string& s) {
 
 struct board {
   bd::board_bus bus;
-  bd::uart16550_model model;
+  uart_under_test model;
   bd::hosted_cpu cpu{bus};
   fw::uart16550 u{};
   fw::uart16550_config cfg;
@@ -60,6 +64,7 @@ struct board {
     REQUIRE(ok);
   }
   // The test's own look at a register, straight through the bus (with the register's side effects).
+  void set_reg(unsigned r, std::uint8_t v) { REQUIRE(bus.write(cfg.regs.base + (r << cfg.regs.shift), v, cfg.regs.io_bytes)); }
   std::uint8_t reg(unsigned r) {
     std::uint32_t v = 0;
     REQUIRE(bus.read(cfg.regs.base + (r << cfg.regs.shift), cfg.regs.io_bytes, &v));
@@ -139,7 +144,7 @@ TEST_CASE(
   b.model.advance_to(b.bus.now() + 7 * char_time);
   CHECK(b.reg(IIR) == 0xC1);
   b.model.host_send(std::vector<std::uint8_t>(1, 'y'));
-  b.model.advance_to(b.bus.now() + 8 * char_time);
+  b.model.advance_to(b.bus.now() + 8 * char_time + receiver_latency);
   CHECK(b.reg(IIR) == 0xC4);
   // The baud rate the divisor gives is within 1 % of the one asked for.
   const double actual = 100e6 / (16.0 * 54);
@@ -263,7 +268,7 @@ TEST_CASE(
   b.sync();
   std::vector<std::uint8_t> got;
   b.cpu.run([&] {
-    b.cpu.spend(last - b.bus.now() + 1);  // interrupts are off (as at reset): nobody reads
+    b.cpu.spend(last - b.bus.now() + receiver_latency);  // interrupts are off (as at reset): nobody reads
     CHECK(b.model.rx_fifo_level() == 16);
     CHECK(b.model.rx_overruns() == 24);
     CHECK(b.model.irq().level());
@@ -304,6 +309,7 @@ TEST_CASE("uart16550 driver counts parity and framing errors and breaks and drop
           "[uart16550][driver]") {
   board b;
   b.init();
+  b.set_reg(LCR, 0x1B);  // 8E1: a parity error needs a parity bit on the line
   b.model.host_send(bytes_of("ab"));
   b.model.host_send(bytes_of("X"), {true, false, false});
   b.model.host_send(bytes_of("c"));

@@ -42,17 +42,17 @@ void uart16550_model::reset() {
 
 // ---------------------------------------------------------------- line timing
 
-cycles uart16550_model::char_cycles() const noexcept {
+cycles uart_char_cycles(std::uint8_t lcr, std::uint16_t divisor) noexcept {
   // In sixteenths of a bit (the 16x clock): the 1.5 stop bits of a 5-bit word are 24.
-  const unsigned data_bits = 5u + (lcr_ & fw::uart16550_lcr_wls_mask);
+  const unsigned data_bits = 5u + (lcr & fw::uart16550_lcr_wls_mask);
   unsigned sixteenths = 16u + 16u * data_bits;
-  if (lcr_ & fw::uart16550_lcr_pen) sixteenths += 16u;
-  if (!(lcr_ & fw::uart16550_lcr_stb)) {
+  if (lcr & fw::uart16550_lcr_pen) sixteenths += 16u;
+  if (!(lcr & fw::uart16550_lcr_stb)) {
     sixteenths += 16u;
   } else {
     sixteenths += data_bits == 5 ? 24u : 32u;
   }
-  return cycles{sixteenths} * divisor();
+  return cycles{sixteenths} * divisor;
 }
 
 std::uint8_t uart16550_model::word_mask() const noexcept {

@@ -4,11 +4,16 @@
 // the firmware natively (the hosted build), rv32_ecu runs the rv32 image on the instruction-set model.
 // Both see exactly this board.
 //
+// The UART, the encoder interface and the GPIO are each either the C++ model (the default) or another
+// implementation of the same registers that the options' factories make: the Verilated RTL under
+// co-simulation (board/cosim, `cpsdrive-ecu --rtl`).
+//
 // Board reset (the watchdog's second stage, or reset()) resets every model; the watchdog's reset
 // status bit (WRS) survives it, as on the real part, so the next boot can report the watchdog reset.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -29,6 +34,11 @@ namespace cpsdrive::board {
 struct ecu_board_options {
   std::vector<std::uint8_t> weights;              // the weight image file's bytes, put in the flash
   unsigned wdt_width = wdt_model::default_width;  // first expiry after 2^width cycles (42 ms at 22)
+  // Empty: the C++ model. The UART must have the board's 4-byte register stride, the encoder the
+  // vehicle's 256 lines.
+  std::function<std::unique_ptr<uart_device>()> make_uart;
+  std::function<std::unique_ptr<encoder_device>()> make_encoder;
+  std::function<std::unique_ptr<gpio_device>()> make_gpio;
 };
 
 class ecu_board {
@@ -44,10 +54,10 @@ class ecu_board {
   intc_model& intc() noexcept { return intc_; }
   timer_model& timer() noexcept { return timer_; }
   wdt_model& wdt() noexcept { return wdt_; }
-  gpio_model& gpio() noexcept { return gpio_; }
-  uart16550_model& uart() noexcept { return uart_; }
+  gpio_device& gpio() noexcept { return *gpio_; }
+  uart_device& uart() noexcept { return *uart_; }
   sja1000_model& can() noexcept { return can_; }
-  qei_model& qei() noexcept { return qei_; }
+  encoder_device& qei() noexcept { return *qei_; }
   imu_model& imu() noexcept { return imu_; }
   ddqn_accel_model& accel() noexcept { return accel_; }
   memory_region& rom() noexcept { return rom_; }
@@ -67,10 +77,10 @@ class ecu_board {
   intc_model intc_;
   timer_model timer_;
   wdt_model wdt_;
-  gpio_model gpio_;
-  uart16550_model uart_;
+  std::unique_ptr<gpio_device> gpio_;
+  std::unique_ptr<uart_device> uart_;
   sja1000_model can_;
-  qei_model qei_;
+  std::unique_ptr<encoder_device> qei_;
   imu_model imu_;
   ddqn_accel_model accel_;
   std::uint32_t switches_ = 0;

@@ -14,11 +14,11 @@
 
 #include <cstdint>
 
-#include "cpsdrive/board/peripheral.hpp"
+#include "cpsdrive/board/device_ports.hpp"
 
 namespace cpsdrive::board {
 
-class gpio_model final : public peripheral {
+class gpio_model final : public gpio_device {
  public:
   // Channel widths in bits (1..32): the ECU board's 8 LEDs and 8 switches by default.
   explicit gpio_model(unsigned width1 = 8, unsigned width2 = 8);
@@ -30,14 +30,14 @@ class gpio_model final : public peripheral {
   // Registers to their reset values; the pins the host drives stay as they are.
   void reset() override;
 
-  const irq_line& irq() const noexcept { return irq_; }
+  const irq_line& irq() const noexcept override { return irq_; }
 
   // ------------------------------------------------------------ the host's side of the pins
   // What channel 1 drives (its output pins; 3-stated pins read 0).
-  std::uint32_t leds() const noexcept { return data1_ & ~tri1_ & mask1_; }
+  std::uint32_t leds() const noexcept override { return data1_ & ~tri1_ & mask1_; }
   // Drives the channel-2 pins (bits above the width are ignored).
-  void set_inputs(std::uint32_t bits);
-  std::uint32_t inputs() const noexcept { return pins2_; }
+  void set_inputs(std::uint32_t bits) override;
+  std::uint32_t inputs() const noexcept override { return pins2_; }
 
   // ------------------------------------------------------------ observation without side effects
   std::uint32_t ip_isr() const noexcept { return isr_; }

@@ -25,13 +25,13 @@
 
 #include <cstdint>
 
-#include "cpsdrive/board/peripheral.hpp"
+#include "cpsdrive/board/device_ports.hpp"
 #include "cpsdrive/board/wheel_motion.hpp"
 #include "cpsdrive/fw/drivers/qei_regs.h"
 
 namespace cpsdrive::board {
 
-class qei_model final : public peripheral {
+class qei_model final : public encoder_device {
  public:
   // Throws std::invalid_argument for 0 lines or more than 2^28 (a revolution must fit in COUNT).
   explicit qei_model(std::uint32_t lines_per_rev = 256);
@@ -44,19 +44,19 @@ class qei_model final : public peripheral {
   // Registers to their reset values; the wheel keeps turning (it is not part of the chip).
   void reset() override;
 
-  const irq_line& irq() const noexcept { return irq_; }
+  const irq_line& irq() const noexcept override { return irq_; }
   std::uint32_t window_size() const noexcept { return fw::qei_window; }
 
   // ------------------------------------------------------------ the simulated wheel (host side)
   // Each takes effect at the model's current time (the last advance_to: advance the bus first).
   std::uint32_t lines_per_rev() const noexcept { return lines_; }
   std::uint32_t ticks_per_rev() const noexcept { return 4u * lines_; }
-  void set_velocity(double ticks_per_second);
-  void move_to(std::int64_t position_ticks);
+  void set_velocity(double ticks_per_second) override;
+  void move_to(std::int64_t position_ticks) override;
   // A and B both toggle and return within one sample (a glitch on the cable): two illegal
   // transitions, so STATUS.PHE, and no count. Ignored while the decoder is off.
   void inject_glitch();
-  std::int64_t position() const { return wheel_.position_at(now_); }
+  std::int64_t position() const override { return wheel_.position_at(now_); }
   double velocity() const noexcept { return wheel_.velocity(); }
   // The fastest wheel the decoder follows without losing counts: one tick per sample.
   double max_ticks_per_second() const noexcept;

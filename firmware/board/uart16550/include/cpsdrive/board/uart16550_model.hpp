@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "cpsdrive/board/peripheral.hpp"
+#include "cpsdrive/board/device_ports.hpp"
 #include "cpsdrive/fw/board_map.h"
 
 namespace cpsdrive::board {
@@ -34,7 +34,11 @@ struct uart_line_char {
   cycles stop_end;
 };
 
-class uart16550_model final : public peripheral {
+// One character's line time in cycles at an LCR and divisor: start bit, 5-8 data bits, parity, 1, 1.5
+// or 2 stop bits, 16 reference-clock cycles per bit and divisor (0 while the divisor is 0).
+cycles uart_char_cycles(std::uint8_t lcr, std::uint16_t divisor) noexcept;
+
+class uart16550_model final : public uart_device {
  public:
   explicit uart16550_model(std::uint8_t reg_shift = fw::board::uart_reg_shift,
                            std::string name = "uart16550");
@@ -47,21 +51,21 @@ class uart16550_model final : public peripheral {
   void reset() override;
 
   // The interrupt output: high while an enabled source is pending (IIR bit 0 clear).
-  const irq_line& irq() const noexcept { return irq_; }
+  const irq_line& irq() const noexcept override { return irq_; }
   // The bytes the register block decodes (8 registers at the stride).
-  std::uint32_t window_size() const noexcept { return 8u << shift_; }
+  std::uint32_t window_size() const noexcept override { return 8u << shift_; }
 
   // ------------------------------------------------------------ line timing at the current LCR and divisor
   std::uint16_t divisor() const noexcept { return static_cast<std::uint16_t>(dll_ | (dlm_ << 8)); }
   cycles bit_cycles() const noexcept { return 16u * cycles{divisor()}; }
   // One character: start bit, 5-8 data bits, parity, 1, 1.5 or 2 stop bits (0 while the divisor is 0).
-  cycles char_cycles() const noexcept;
+  cycles char_cycles() const noexcept { return uart_char_cycles(lcr_, divisor()); }
 
   // ------------------------------------------------------------ the host's side of the line
   // What the transmitter has sent, in order (not in loopback: the line then stays marking).
   const std::vector<uart_line_char>& transmitted() const noexcept { return line_; }
-  std::vector<std::uint8_t> transmitted_bytes() const;
-  void clear_transmitted() { line_.clear(); }
+  std::vector<std::uint8_t> transmitted_bytes() const override;
+  void clear_transmitted() override { line_.clear(); }
 
   // One character whose stop bit ends at board time `stop_end` (>= now): it enters the receiver
   // then. Throws std::invalid_argument for a time in the past.

@@ -1,0 +1,26 @@
+# cpsdrive_verilated_model(<library> PREFIX <Vname> TOP <module> SOURCES <files...>
+#                          [PARAMS <NAME=value>...] [WAIVERS <file.vlt>] [TRACE])
+# Verilates one top module into <library> (a static library that may hold several models; the
+# Verilator runtime is added once). The model is verilated with -Wall, so a lint warning fails the
+# build unless the block's checked-in waiver file covers it. PREFIX names the generated class, so
+# one module verilated with two parameter sets gives two classes (Vuart16550_axil_s2, ..._s0).
+# Generated code is third-party code: it gets no project warnings, and compiles at -O2 whatever the
+# preset (Verilator's advice; -O3 costs compile time for no speed on these small models).
+find_package(verilator 5.006 REQUIRED HINTS /usr/share/verilator)
+
+function(cpsdrive_verilated_model library)
+  cmake_parse_arguments(ARG "TRACE" "PREFIX;TOP" "SOURCES;PARAMS;WAIVERS" ${ARGN})
+  if(NOT ARG_PREFIX OR NOT ARG_TOP OR NOT ARG_SOURCES)
+    message(FATAL_ERROR "cpsdrive_verilated_model(${library}): PREFIX, TOP and SOURCES are required")
+  endif()
+  set(args -Wall --x-assign fast --x-initial fast -O3 -I${PROJECT_SOURCE_DIR}/rtl/common)
+  foreach(p IN LISTS ARG_PARAMS)
+    list(APPEND args -G${p})
+  endforeach()
+  set(trace)
+  if(ARG_TRACE)
+    set(trace TRACE)
+  endif()
+  verilate(${library} ${trace} PREFIX ${ARG_PREFIX} TOP_MODULE ${ARG_TOP}
+           SOURCES ${ARG_WAIVERS} ${ARG_SOURCES} VERILATOR_ARGS ${args} OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
+endfunction()

@@ -1,0 +1,89 @@
+// cpsdrive::board::cosim the AXI GPIO's RTL as a board peripheral (gpio_rtl.hpp).
+#include "cpsdrive/board/cosim/gpio_rtl.hpp"
+
+#include <algorithm>
+
+#include "Vgpio_axil.h"
+#include "cpsdrive/board/cosim/verilated_bind.hpp"
+
+namespace cpsdrive::board::cosim {
+
+struct gpio_rtl::signals {
+  std::uint8_t* switches = nullptr;
+  const std::uint8_t* leds = nullptr;
+};
+
+namespace {
+
+bound_model bind_gpio(gpio_rtl::signals& s) {
+  return bind_model<Vgpio_axil>("gpio_rtl", [&s](Vgpio_axil& t) {
+    s.switches = &t.gpio2_io_i;
+    s.leds = &t.leds;
+  });
+}
+
+}  // namespace
+
+gpio_rtl::gpio_rtl() : sig_(std::make_unique<signals>()), blk_("gpio_rtl", bind_gpio(*sig_), *this) {
+  blk_.power_on();
+}
+
+gpio_rtl::~gpio_rtl() = default;
+
+void gpio_rtl::bring_to_bus_time() {
+  blk_.run_until(now_);
+}
+
+std::uint32_t gpio_rtl::read(std::uint32_t offset, unsigned bytes) {
+  bring_to_bus_time();
+  const std::uint32_t word = blk_.axil_read(offset & ~3u);
+  if (bytes >= 4) return word;
+  const std::uint32_t mask = bytes == 1 ? 0xFFu : 0xFFFFu;
+  return (word >> (8u * (offset & 3u))) & mask;
+}
+
+void gpio_rtl::write(std::uint32_t offset, std::uint32_t value, unsigned bytes) {
+  bring_to_bus_time();
+  const unsigned lane = offset & 3u;
+  const unsigned n = std::min(bytes, 4u - lane);
+  const auto strb = static_cast<std::uint8_t>(((1u << n) - 1u) << lane);
+  blk_.axil_write(offset, value << (8u * lane), strb);
+}
+
+void gpio_rtl::advance_to(cycles now) {
+  if (now < now_) return;
+  now_ = now;
+  bring_to_bus_time();
+}
+
+cycles gpio_rtl::next_event() const {
+  const cycles from = std::max(now_, blk_.rtl_now());
+  return from < settled_ ? settled_ : never;
+}
+
+void gpio_rtl::reset() {
+  bring_to_bus_time();
+  blk_.pulse_reset();
+  // The debouncer restarts from its reset value: the pins as they are pass through it again.
+  settled_ = blk_.rtl_now() + input_latency;
+}
+
+std::uint32_t gpio_rtl::leds() const noexcept {
+  return *sig_->leds;
+}
+
+void gpio_rtl::set_inputs(std::uint32_t bits) {
+  bring_to_bus_time();
+  inputs_ = bits & 0xFFu;
+  settled_ = blk_.rtl_now() + input_latency;
+}
+
+void gpio_rtl::drive_pins(cycles /*edge*/) {
+  *sig_->switches = static_cast<std::uint8_t>(inputs_);
+}
+
+void gpio_rtl::observe_pins(cycles /*edge*/) {
+  irq_.set(blk_.irq());
+}
+
+}  // namespace cpsdrive::board::cosim
