@@ -13,7 +13,10 @@ function(cpsdrive_verilated_model library)
   if(NOT ARG_PREFIX OR NOT ARG_TOP OR NOT ARG_SOURCES)
     message(FATAL_ERROR "cpsdrive_verilated_model(${library}): PREFIX, TOP and SOURCES are required")
   endif()
-  set(args -Wall --x-assign fast --x-initial fast -O3 -I${PROJECT_SOURCE_DIR}/rtl/common)
+  # Traces are dumped in ns (10 per board cycle): the VCD's timescale says so, for the tools that read it
+  # (sigrok-cli takes its sample rate from it).
+  set(args -Wall --x-assign fast --x-initial fast -O3 --timescale-override 1ns/1ns
+           -I${PROJECT_SOURCE_DIR}/rtl/common)
   foreach(p IN LISTS ARG_PARAMS)
     list(APPEND args -G${p})
   endforeach()

@@ -43,6 +43,13 @@ add_library(cpsdrive_host_ecu STATIC src/ecu/ecu_node.cpp)
 target_include_directories(cpsdrive_host_ecu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cpsdrive_host_ecu PUBLIC cpsdrive_board_hosted_ecu cpsdrive_fw_messages PRIVATE cpsdrive_hls)
 cpsdrive_warnings(cpsdrive_host_ecu)
+# The UART, encoder and GPIO may be the Verilated RTL (`cpsdrive-ecu --rtl`) where the build has it.
+if(TARGET cpsdrive_board_cosim)
+  target_link_libraries(cpsdrive_host_ecu PRIVATE cpsdrive_board_cosim)
+  target_compile_definitions(cpsdrive_host_ecu PRIVATE CPSDRIVE_WITH_RTL=1)
+else()
+  target_compile_definitions(cpsdrive_host_ecu PRIVATE CPSDRIVE_WITH_RTL=0)
+endif()
 
 # The HIL gateway (include/cpsdrive/host/hil): the step's frames, the ECU's answer, the lockstep
 # session and its two links, SocketCAN (the ECU is cpsdrive-ecu) and in-process (the ECU runs here).

@@ -25,6 +25,11 @@ packages=(
   clang                               # clang++ with libFuzzer: the fuzz stage (scripts/fuzz.sh, docs/fuzzing.md)
   libclang-rt-14-dev                  # clang's runtimes: libFuzzer, ASan and UBSan for the fuzz targets
   python3-matplotlib                  # the paper's figures and the learning curves (scripts/plot-figures.py)
+  verilator                           # rtl/: lint, and the Verilated RTL the firmware's drivers are co-simulated on
+  yosys                               # rtl/: synthesis (synth_ice40, generic synth) for the cell budget
+  nextpnr-ice40                       # rtl/: place and route of the iCE40 netlist, the Fmax estimate
+  fpga-icestorm                       # rtl/: nextpnr-ice40's chip database (iCE40 HX8K)
+  sigrok-cli                          # rtl/: decodes the RTL UART's waveform, an independent check of the bytes
 )
 
 # The optional benchmarks' tools: large, and never needed by the build or the test command.

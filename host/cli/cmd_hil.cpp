@@ -56,6 +56,8 @@ struct hil_options {
   int max_steps = 3000;
   double deadline_ms = 20.0;
   bool realtime = false;
+  std::string ecu_rtl = "none";  // the ECU board's peripherals as Verilated RTL (uart, qei, gpio)
+  double time_scale = 1.0;       // board seconds per wall second of the ECU process (--bus vcan)
   std::string log = "hil-bus.log";
   std::string uart_log = "hil-uart.log";
   std::string ecu_stats = "hil-ecu.json";
@@ -102,6 +104,16 @@ int run_hil(hil_options& o) {
   if (!vcan && (o.kill_ecu_at != 0))
     throw usage_error("--kill-ecu-at-step: needs --bus vcan (the ECU is a process there)");
   if (o.max_steps < 1) throw usage_error("--max-steps: must be at least 1");
+  host::ecu::ecu_devices devices;
+  try {
+    devices = host::ecu::parse_rtl_devices(o.ecu_rtl);
+  } catch (const std::invalid_argument& e) {
+    throw usage_error(std::string("--ecu-rtl: ") + e.what());
+  }
+  if (devices.any_rtl() && !host::ecu::rtl_available())
+    throw usage_error("--ecu-rtl: this build has no RTL co-simulation (configured with CPSDRIVE_RTL=OFF)");
+  if (!vcan && o.time_scale != 1.0)
+    throw usage_error("--time-scale: the in-process ECU runs in board time already; it is for --bus vcan");
   if (vcan) {
     if (o.ecu_interface.empty()) o.ecu_interface = o.interface;
     std::optional<std::string> problem = can_interface_problem(o.interface);
@@ -124,7 +136,8 @@ int run_hil(hil_options& o) {
   if (vcan) {
     link = std::make_unique<hil::socketcan_link>(o.interface);
     const std::string program = o.ecu.empty() ? program_directory() + "/cpsdrive-ecu" : o.ecu;
-    std::vector<std::string> args{"--interface", o.ecu_interface, "--weights", o.weights};
+    std::vector<std::string> args{"--interface", o.ecu_interface, "--weights", o.weights,
+                                  "--rtl",       o.ecu_rtl,       "--time-scale", std::to_string(o.time_scale)};
     if (!o.uart_log.empty()) args.insert(args.end(), {"--uart-log", o.uart_log});
     if (!o.ecu_pty.empty()) args.insert(args.end(), {"--pty-link", o.ecu_pty});
     if (!o.ecu_stats.empty()) {
@@ -134,7 +147,7 @@ int run_hil(hil_options& o) {
     }
     child = std::make_unique<hil::ecu_child>(program, args);
   } else {
-    auto l = std::make_unique<hil::inproc_link>(std::move(weights));
+    auto l = std::make_unique<hil::inproc_link>(std::move(weights), devices);
     inproc = l.get();
     link = std::move(l);
   }
@@ -145,7 +158,9 @@ int run_hil(hil_options& o) {
     if (!bus_log) throw std::runtime_error("bus log '" + o.log + "': cannot be written");
   }
   hil::session_options so;
-  so.deadline = std::chrono::microseconds(static_cast<std::int64_t>(o.deadline_ms * 1000.0));
+  // The deadline is a wait on the wall clock: an ECU slowed to time_scale gets it stretched alike.
+  so.deadline = std::chrono::microseconds(static_cast<std::int64_t>(o.deadline_ms * 1000.0 / o.time_scale));
+  so.time_scale = o.time_scale;
   // Board time costs nothing while idle, so the in-process run always keeps the car's 50 Hz: the ECU's
   // timers and periodic frames see the control period they would see in a car.
   so.realtime = o.realtime || !vcan;
@@ -226,6 +241,8 @@ int run_hil(hil_options& o) {
   const sim::aggregate_summary& a = all.aggregate;
   nlohmann::json j;
   j["bus"] = vcan ? o.interface : "inproc";
+  j["ecu_rtl"] = o.ecu_rtl;
+  j["time_scale"] = o.time_scale;
   j["clock"] = vcan ? "wall (CLOCK_REALTIME, kernel receive timestamps)" : "board time (deterministic)";
   j["episodes"] = a.episodes;
   j["seed_base"] = o.seed_base;
@@ -349,6 +366,10 @@ command_runner setup_hil(CLI::App& app) {
   opts.real("--deadline-ms", o->deadline_ms, 0.1, 1000.0, "MS",
             "per step: SENSOR frames out to ACTUATION in");
   opts.flag("--realtime", o->realtime, "pace the steps at 50 Hz of wall time, as a car would");
+  opts.text("--ecu-rtl", o->ecu_rtl, "LIST",
+            "the ECU board's peripherals as Verilated RTL: uart, qei, gpio (comma-separated), all (docs/rtl.md)");
+  opts.real("--time-scale", o->time_scale, 0.0001, 1.0, "S",
+            "board seconds per wall second of the ECU process (--bus vcan): below 1 for an RTL board");
   opts.text("--log", o->log, "FILE", "the bus traffic as a candump -L log (default hil-bus.log)");
   opts.text("--uart-log", o->uart_log, "FILE", "the ECU's UART byte stream (default hil-uart.log)");
   opts.text("--ecu-pty", o->ecu_pty, "PATH",

@@ -83,11 +83,14 @@ process_figures run_ecu_process(const process_options& options, uart_outputs& ua
   socket_wire wire;
   wire.bus = &bus;
   wire.fig = &fig;
-  host::ecu::ecu_node node(options.weights, &wire);
+  host::ecu::ecu_node node(options.weights, &wire, options.devices);
 
   const std::chrono::nanoseconds t0 = realtime_now();
   const auto board_at = [&](std::chrono::nanoseconds t) {
-    return t <= t0 ? board::cycles{0} : static_cast<board::cycles>((t - t0).count() / ns_per_cycle);
+    if (t <= t0) return board::cycles{0};
+    if (options.time_scale == 1.0) return static_cast<board::cycles>((t - t0).count() / ns_per_cycle);
+    return static_cast<board::cycles>(static_cast<double>((t - t0).count()) * options.time_scale /
+                                      static_cast<double>(ns_per_cycle));
   };
   std::vector<std::uint8_t> uart_bytes;
   bool just_received = false;

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "cpsdrive/host/ecu/ecu_node.hpp"
 #include "uart_outputs.hpp"
 
 namespace cpsdrive::ecu_app {
@@ -26,6 +27,10 @@ namespace cpsdrive::ecu_app {
 struct process_options {
   std::string interface = "vcan0";
   std::vector<std::uint8_t> weights;
+  host::ecu::ecu_devices devices;  // --rtl: peripherals as Verilated RTL
+  // --time-scale: board seconds per wall second. A board with Verilated RTL cannot keep up with the
+  // wall clock (docs/rtl.md has the rates); below 1 its time follows the wall clock slowed down.
+  double time_scale = 1.0;
 };
 
 struct process_controls {

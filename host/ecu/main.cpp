@@ -113,6 +113,8 @@ int run(int argc, char** argv) {
       "Exit codes: 0 ok, 1 failure, 2 bad command line.");
   std::string interface = "vcan0", weights = CPSDRIVE_DEFAULT_WEIGHTS, uart_log, pty_link, stats_json;
   bool pty = false, commands = false;
+  std::string rtl = "none";
+  double time_scale = 1.0;
   cli::option_set opts(app);
   opts.text("--interface", interface, "IF", "SocketCAN interface (vcan0 or a real one)");
   opts.text("--weights", weights, "FILE",
@@ -122,6 +124,10 @@ int run(int argc, char** argv) {
   opts.text("--pty-link", pty_link, "PATH", "also a symlink to the pty at PATH (implies --pty)");
   opts.text("--stats-json", stats_json, "FILE", "write the ECU's figures as JSON at shutdown (atomically)");
   opts.flag("--commands", commands, "read commands from stdin: reset, status, quit");
+  opts.text("--rtl", rtl, "LIST",
+            "peripherals as Verilated RTL instead of the C++ models: uart, qei, gpio (comma-separated), all");
+  opts.real("--time-scale", time_scale, 0.0001, 1.0, "S",
+            "board seconds per wall second (below 1 for a board with RTL, which is slower than real time)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -130,10 +136,19 @@ int run(int argc, char** argv) {
     std::cerr << "cpsdrive-ecu: " << e.what() << std::endl;
     return 2;
   }
+  host::ecu::ecu_devices devices;
+  try {
+    devices = host::ecu::parse_rtl_devices(rtl);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "cpsdrive-ecu: --rtl: " << e.what() << std::endl;
+    return 2;
+  }
   try {
     ecu_app::process_options options;
     options.interface = interface;
     options.weights = host::ecu::read_checked_weights(weights);
+    options.devices = devices;
+    options.time_scale = time_scale;
     ecu_app::uart_outputs uart;
     if (!uart_log.empty()) uart.open_log(uart_log);
     if (pty || !pty_link.empty()) {
@@ -145,7 +160,9 @@ int run(int argc, char** argv) {
     g_controls = &controls;
     install_signals();
     if (commands) std::thread(command_thread, std::ref(controls)).detach();
-    std::cerr << "cpsdrive-ecu: board up on " << interface << ", weights " << weights << std::endl;
+    std::cerr << "cpsdrive-ecu: board up on " << interface << ", weights " << weights
+              << (options.devices.any_rtl() ? ", RTL " + rtl : std::string()) << ", time scale " << time_scale
+              << std::endl;
     const std::atomic<bool> verbose{false};
     const ecu_app::process_figures fig = ecu_app::run_ecu_process(options, uart, controls, verbose);
     g_controls = nullptr;

@@ -15,10 +15,13 @@
 // change). A change of a debounced pin configured as input sets IP ISR bit 1 one edge after the
 // filter passes it: 2 + DEBOUNCE_CYCLES + 1 edges after the edge that first sees the pin.
 //
-// The filters start from 0 at reset, so for the first 2 + DEBOUNCE_CYCLES cycles after reset they do
-// not yet know the pins: in that window GPIO2_DATA shows the synchronized pins undebounced and no
-// change is reported. Then a switch held through reset and boot is not a change (the driver takes
-// the switches at init as its reference: one held at boot must not become a press 1 ms later).
+// The filters start from 0 at reset, so a switch held through reset would pass them only
+// DEBOUNCE_CYCLES later and look like a change, which the driver, having taken the switches at init
+// as its reference, would count as a press ("a switch held at boot is not a press"). So after reset
+// each bit shows its synchronized pin undebounced, reporting no change, until its filter first
+// agrees with that pin (at once for a 0, after DEBOUNCE_CYCLES for a held 1); from then on the
+// filter's output, every change reported. The handover itself is never a change: the filter and
+// the pin agree at that edge.
 `default_nettype none
 
 module gpio_core #(
@@ -44,9 +47,6 @@ module gpio_core #(
     output wire                  irq
 );
   localparam integer DEB_W  = (DEBOUNCE_CYCLES <= 2) ? 1 : $clog2(DEBOUNCE_CYCLES);
-  localparam integer BOOT_W = $clog2(DEBOUNCE_CYCLES + 2);
-  // The first edge after reset whose filter outputs follow pins that were steady since reset.
-  localparam integer BOOT_LAST = DEBOUNCE_CYCLES + 1;
 
   // Word addresses (byte offset / 4) within the window.
   localparam integer WA = ADDR_WIDTH - 2;
@@ -63,8 +63,8 @@ module gpio_core #(
   reg              gier;          // GIER bit 31
   reg [1:0]        ier, isr;
   reg [WIDTH2-1:0] seen2;         // the channel-2 pins as last reported
-  reg              booted;        // the filters know the pins
-  reg [BOOT_W-1:0] boot_count;
+  reg [WIDTH2-1:0] booted;        // per bit: its filter has agreed with the pin since reset
+  reg [1:0]        sync_valid;    // the synchronizer holds the pins (2 edges after reset)
 
   // ------------------------------------------------------------------ channel-2 pins
   wire [WIDTH2-1:0] pins2_s, pins2_f;
@@ -77,9 +77,9 @@ module gpio_core #(
       );
     end
   endgenerate
-  wire [WIDTH2-1:0] pins2 = booted ? pins2_f : pins2_s;
+  wire [WIDTH2-1:0] pins2 = (booted & pins2_f) | (~booted & pins2_s);
   // Any change of an input pin sets the channel's status bit, enabled or not (PG144, IP ISR).
-  wire ch2_event = booted & (|((pins2 ^ seen2) & gpio2_tri));
+  wire ch2_event = |((pins2 ^ seen2) & gpio2_tri & booted);
 
   // ------------------------------------------------------------------ register writes
   wire [WA-1:0] word  = reg_addr[ADDR_WIDTH-1:2];
@@ -95,13 +95,11 @@ module gpio_core #(
       ier        <= 2'b00;
       isr        <= 2'b00;
       seen2      <= {WIDTH2{1'b0}};
-      booted     <= 1'b0;
-      boot_count <= {BOOT_W{1'b0}};
+      booted     <= {WIDTH2{1'b0}};
+      sync_valid <= 2'b00;
     end else begin
-      if (!booted) begin
-        boot_count <= boot_count + 1'b1;
-        if (boot_count == BOOT_LAST[BOOT_W-1:0]) booted <= 1'b1;
-      end
+      sync_valid <= {sync_valid[0], 1'b1};
+      if (sync_valid[1]) booted <= booted | ~(pins2_f ^ pins2_s);
       seen2 <= pins2;
       if (wr_ok) begin
         case (word)

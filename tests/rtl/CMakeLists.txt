@@ -40,3 +40,49 @@ cpsdrive_add_catch_test(test_gpio_driver_rtl LABEL rtl SOURCES ${fw_tests}/gpio/
 foreach(t test_uart16550_driver_rtl test_qei_driver_rtl test_gpio_driver_rtl)
   target_compile_definitions(${t} PRIVATE CPSDRIVE_DRIVER_TEST_RTL=1)
 endforeach()
+
+# ---------------------------------------------------------------- sigrok-cli decodes the RTL's serial line
+add_executable(uart_line_vcd uart_line_vcd.cpp)
+target_link_libraries(uart_line_vcd PRIVATE cpsdrive_fw_uart16550 cpsdrive_board_cosim)
+cpsdrive_warnings(uart_line_vcd)
+cpsdrive_add_program_test(sigrok_decodes_uart_rtl LABEL rtl
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sigrok_uart_check.sh $<TARGET_FILE:uart_line_vcd>
+          ${CMAKE_CURRENT_SOURCE_DIR}/sigrok_uart_check.py ${CMAKE_CURRENT_BINARY_DIR}/sigrok)
+
+# ---------------------------------------------------------------- the same tests catch a deliberate RTL bug
+# The UART driver's tests on the mutant UART (its TX FIFO full at 15 entries: rtl/CMakeLists.txt) must
+# fail, and fail where the bug shows: the driver's 16-byte refills lose a byte to the full FIFO, so the
+# line carries other bytes than the firmware wrote.
+add_executable(test_uart16550_driver_rtl_mutant ${fw_tests}/uart16550/test_uart16550_driver.cpp)
+target_link_libraries(test_uart16550_driver_rtl_mutant PRIVATE Catch2::Catch2WithMain cpsdrive_fw_uart16550
+                                                               cpsdrive_board_cosim_uart_mutant)
+target_compile_definitions(test_uart16550_driver_rtl_mutant PRIVATE CPSDRIVE_DRIVER_TEST_RTL=1)
+target_compile_options(test_uart16550_driver_rtl_mutant PRIVATE -O0)
+cpsdrive_warnings(test_uart16550_driver_rtl_mutant)
+cpsdrive_add_expected_failure(uart_driver_tests_catch_fifo_off_by_one LABEL rtl
+  REGEX "CHECK\\( b.model.transmitted_bytes\\(\\) == data \\).*test cases:.*failed"
+  COMMAND $<TARGET_FILE:test_uart16550_driver_rtl_mutant>)
+
+# ---------------------------------------------------------------- the co-simulation's speed (a bench, not a test)
+add_executable(rtl_cosim_speed rtl_cosim_speed.cpp)
+target_link_libraries(rtl_cosim_speed PRIVATE cpsdrive_host_ecu)
+cpsdrive_warnings(rtl_cosim_speed)
+
+# ---------------------------------------------------------------- the blocks' own self-checking test benches
+# Each drives its Verilated AXI top cycle by cycle beside a C++ reference of the block's model and checks
+# every edge and every read (the header of each names what it covers); `--vcd FILE` traces it.
+foreach(block qei gpio)
+  add_executable(tb_${block} ${block}/tb_${block}.cpp)
+  target_link_libraries(tb_${block} PRIVATE cpsdrive_rtl_models)
+  cpsdrive_warnings(tb_${block})
+  cpsdrive_add_program_test(tb_${block} LABEL rtl COMMAND $<TARGET_FILE:tb_${block}>)
+endforeach()
+
+# ---------------------------------------------------------------- a short HIL run with the RTL on the board
+# cpsdrive hil in process and cpsdrive-ecu --rtl uart,qei over vcan0 in User-Mode Linux (docs/rtl.md).
+# Not beside other tests: the vcan run's deadlines are wall time.
+if(NOT CPSDRIVE_SANITIZE)
+  cpsdrive_add_uml_test(hil_rtl VCAN 1 TIMEOUT 300
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_rtl_in_uml.sh $<TARGET_FILE:cpsdrive> ${CMAKE_CURRENT_SOURCE_DIR}/check_hil_rtl.py)
+  set_tests_properties(uml/hil_rtl PROPERTIES LABELS "rtl;uml" RUN_SERIAL TRUE)
+endif()

@@ -20,6 +20,7 @@ def single_signal_vcd(src, dst, name):
         in_header = True
         for line in f:
             if in_header:
+                line = line.strip() + "\n"
                 if line.startswith("$var"):
                     parts = line.split()
                     # $var wire 1 <id> <name> $end

@@ -13,6 +13,12 @@
 #include "cpsdrive/hls/ddqn_status.hpp"
 #include "cpsdrive/hls/ddqn_top.hpp"
 
+#if CPSDRIVE_WITH_RTL
+#include "cpsdrive/board/cosim/gpio_rtl.hpp"
+#include "cpsdrive/board/cosim/qei_rtl.hpp"
+#include "cpsdrive/board/cosim/uart16550_rtl.hpp"
+#endif
+
 namespace cpsdrive::host::ecu {
 namespace {
 
@@ -52,9 +58,53 @@ std::vector<std::uint8_t> read_checked_weights(const std::filesystem::path& path
   return bytes;
 }
 
-ecu_node::ecu_node(std::vector<std::uint8_t> weights, board::can_wire* wire) {
+bool rtl_available() noexcept {
+  return CPSDRIVE_WITH_RTL != 0;
+}
+
+ecu_devices parse_rtl_devices(const std::string& list) {
+  ecu_devices d;
+  std::size_t at = 0;
+  while (at <= list.size()) {
+    const std::size_t comma = list.find(',', at);
+    const std::string name = list.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+    if (name == "uart") {
+      d.rtl_uart = true;
+    } else if (name == "qei") {
+      d.rtl_encoder = true;
+    } else if (name == "gpio") {
+      d.rtl_gpio = true;
+    } else if (name == "all") {
+      d = {true, true, true};
+    } else if (name != "none") {
+      throw std::invalid_argument("RTL block '" + name + "' is not one of uart, qei, gpio, all, none");
+    }
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  return d;
+}
+
+namespace {
+
+void choose_devices(board::ecu_board_options& options, const ecu_devices& devices) {
+  if (!devices.any_rtl()) return;
+#if CPSDRIVE_WITH_RTL
+  if (devices.rtl_uart) options.make_uart = [] { return std::make_unique<board::cosim::uart16550_rtl>(); };
+  if (devices.rtl_encoder) options.make_encoder = [] { return std::make_unique<board::cosim::qei_rtl>(256); };
+  if (devices.rtl_gpio) options.make_gpio = [] { return std::make_unique<board::cosim::gpio_rtl>(); };
+#else
+  (void)options;
+  throw std::runtime_error("this build has no RTL co-simulation (configured with CPSDRIVE_RTL=OFF)");
+#endif
+}
+
+}  // namespace
+
+ecu_node::ecu_node(std::vector<std::uint8_t> weights, board::can_wire* wire, const ecu_devices& devices) {
   board::ecu_board_options options;
   options.weights = std::move(weights);
+  choose_devices(options, devices);
   board_ = std::make_unique<board::ecu_board>(options);
   board_->can().attach_wire(wire);
   runner_ = std::make_unique<board::hosted_ecu>(*board_);

@@ -169,7 +169,11 @@ sim::vehicle_controls hil_session::step(const sim::platoon_env& env) {
     return false;
   };
   if (options_.realtime)
-    link_.wait_until(start_ + static_cast<std::int64_t>(step_) * options_.period, collect);
+    link_.wait_until(start_ + std::chrono::nanoseconds(static_cast<std::int64_t>(
+                                  static_cast<double>(step_) *
+                                  static_cast<double>(std::chrono::nanoseconds(options_.period).count()) /
+                                  options_.time_scale)),
+                     collect);
 
   const auto counter = static_cast<std::uint8_t>(step_ % 15);
   fw::actuation_raw answer{};

@@ -22,11 +22,11 @@ std::chrono::nanoseconds to_ns(board::cycles c) {
 
 }  // namespace
 
-inproc_link::inproc_link(std::vector<std::uint8_t> weights) {
+inproc_link::inproc_link(std::vector<std::uint8_t> weights, const ecu::ecu_devices& devices) {
   medium_ = std::make_unique<can::inproc_medium>(io_);
   host_ = medium_->attach("host");
   ecu_bus_ = medium_->attach("ecu");
-  node_ = std::make_unique<ecu::ecu_node>(std::move(weights), nullptr);
+  node_ = std::make_unique<ecu::ecu_node>(std::move(weights), nullptr, devices);
   // The board's controller on the ECU's node, frames delivered through the ECU node (its wheel and
   // IMU follow them); the step's last SENSOR frame starts the ECU's turnaround.
   bridge_ = std::make_unique<can::board_can_bridge>(node_->board().can(), *ecu_bus_,

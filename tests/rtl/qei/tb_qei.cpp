@@ -15,6 +15,7 @@
 // Exit status 0 when every check passed.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cinttypes>
 #include <cstdarg>
 #include <cstdint>
@@ -31,7 +32,15 @@
 #include "Vqei_axil.h"
 #include "Vqei_axil___024root.h"
 #include "verilated.h"
+#if VM_TRACE
 #include "verilated_vcd_c.h"
+#else
+// Built without --trace: --vcd is refused.
+struct VerilatedVcdC {
+  void dump(uint64_t) {}
+  void close() {}
+};
+#endif
 
 namespace {
 
@@ -236,9 +245,14 @@ struct bench {
     ctx->traceEverOn(vcd_file != nullptr);
     top = std::make_unique<Vqei_axil>(ctx.get(), "top");
     if (vcd_file) {
+#if VM_TRACE
       vcd = std::make_unique<VerilatedVcdC>();
       top->trace(vcd.get(), 99);
       vcd->open(vcd_file);
+#else
+      std::fprintf(stderr, "--vcd: this build has no tracing (verilator --trace)\n");
+      std::exit(2);
+#endif
     }
     top->s_axil_awvalid = top->s_axil_wvalid = top->s_axil_arvalid = 0;
     top->s_axil_bready = top->s_axil_rready = 0;
@@ -342,10 +356,10 @@ struct bench {
 
   // ------------------------------------------------------------ AXI4-Lite master
   void write(uint32_t addr, uint32_t data, uint32_t strb = 0xF) {
-    top->s_axil_awaddr = addr;
+    top->s_axil_awaddr = static_cast<SData>(addr);
     top->s_axil_awvalid = 1;
     top->s_axil_wdata = data;
-    top->s_axil_wstrb = strb;
+    top->s_axil_wstrb = static_cast<CData>(strb);
     top->s_axil_wvalid = 1;
     top->s_axil_bready = 1;
     int guard = 0;
@@ -381,7 +395,7 @@ struct bench {
     top->s_axil_bready = 0;
   }
   uint32_t read(uint32_t addr) {
-    top->s_axil_araddr = addr;
+    top->s_axil_araddr = static_cast<SData>(addr);
     top->s_axil_arvalid = 1;
     top->s_axil_rready = 1;
     uint32_t expect = 0;
@@ -900,11 +914,14 @@ void bench_speed(uint64_t cycles) {
   b.write(R_CTRL, C_EN | C_IE_IDX | C_IE_CAP);
   b.spin(+1, 40);
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   b.run(cycles);
   const auto t1 = std::chrono::steady_clock::now();
   const double s = std::chrono::duration<double>(t1 - t0).count();
-  std::printf("qei_axil: %" PRIu64 " cycles in %.3f s = %.3g cycles/s (wheel at 1 tick / 40 cycles, COUNT %d)\n",
-              cycles, s, static_cast<double>(cycles) / s, b.count());
+  const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  std::printf("qei_axil: %" PRIu64 " cycles in %.3f s = %.3g cycles/s, %.3g per CPU second (wheel at 1 tick / 40 "
+              "cycles, COUNT %d)\n",
+              cycles, s, static_cast<double>(cycles) / s, static_cast<double>(cycles) / cpu, b.count());
 }
 
 }  // namespace

@@ -934,6 +934,124 @@ void test_driver_like() {
   CHECK_EQ(b.rd(IIR), 0xC1);
 }
 
+// Random timing against a fast line: register accesses land on every phase of the receiver's and
+// transmitter's events, also in their very cycle. Whatever coincides, no character may be lost or
+// duplicated: each one sent is either read or counted as an overrun, each one written is either on
+// the line or counted as an overflow, and both keep their order.
+bool subsequence(const std::vector<std::uint8_t>& part, const std::vector<std::uint8_t>& whole) {
+  std::size_t j = 0;
+  for (std::uint8_t v : part) {
+    while (j < whole.size() && whole[j] != v) ++j;
+    if (j == whole.size()) return false;
+    ++j;
+  }
+  return true;
+}
+
+void test_coincidences() {
+  bench& b = *S;
+  std::uint64_t seed = 12345;
+  auto rnd = [&seed](unsigned n) {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<unsigned>((seed >> 33) % n);
+  };
+  for (std::uint8_t fcr : {std::uint8_t{0x01}, std::uint8_t{0x00}}) {
+    current_test = fcr ? "coincidences, FIFO mode: nothing lost or duplicated"
+                       : "coincidences, 16450 mode: nothing lost or duplicated";
+    b.reset();
+    b.program(1, 0x03);  // a character every 160 cycles
+    b.wr(FCR, fcr);
+    b.wr(IER, 0x0F);
+    std::vector<std::uint8_t> sent, got, written;
+    // All distinct within any window the order check could confuse.
+    for (int i = 0; i < 400; ++i) sent.push_back(static_cast<std::uint8_t>(i));
+    b.send_all(sent);
+    std::uint8_t wv = 0;
+    while (b.drv.queued > 0) {
+      b.idle(rnd(8) == 0 ? rnd(400) : rnd(fcr ? 40 : 24));
+      const unsigned op = rnd(8);
+      if (op < 4) {
+        if (b.rd(LSR) & 0x01) got.push_back(b.rd(RBR));
+      } else if (op < 5) {
+        (void)b.rd(IIR);
+      } else if (op < 6) {
+        (void)b.rd(MSR);
+      } else if (written.size() < 250) {
+        b.wr(THR, wv);
+        written.push_back(wv++);
+      }
+    }
+    b.drain_line();
+    while (b.rd(LSR) & 0x01) got.push_back(b.rd(RBR));
+    wait_tx_idle(b, 40 * b.char_cycles());
+    b.idle(b.char_cycles());
+    CHECK_EQ(got.size() + b.overrun_pulses, sent.size());
+    CHECK(subsequence(got, sent));
+    std::vector<std::uint8_t> line;
+    for (const auto& c : b.mon.chars) {
+      line.push_back(c.data);
+      CHECK(c.shape_ok && c.stop_ok);
+    }
+    CHECK_EQ(line.size() + b.overflow_pulses, written.size());
+    CHECK(subsequence(line, written));
+    std::printf("  [%s] %zu received, %llu overruns; %zu sent, %llu overflows\n", current_test, got.size(),
+                static_cast<unsigned long long>(b.overrun_pulses), line.size(),
+                static_cast<unsigned long long>(b.overflow_pulses));
+    (void)b.rd(LSR);
+    CHECK_EQ(b.rd(LSR), 0x60);
+  }
+}
+
+// The very cycle: a THR write in the cycle the shift register takes the only (16450 mode) THR
+// byte finds room (the model handles the transmitter first, then the access); an RBR read in the
+// cycle a new character arrives in 16450 mode returns the old one and the new one stays, no
+// overrun (the read made room). One cycle earlier/later the plain cases.
+void test_same_cycle() {
+  bench& b = *S;
+  current_test = "same cycle: THR write as the shift register takes THR";
+  auto tx_setup = [&] {
+    b.reset();
+    b.program(1, 0x03);
+    b.wr(THR, 1);  // shift register
+    b.wr(THR, 2);  // THR: full
+  };
+  tx_setup();
+  CHECK(b.run_until([&] { return b.tx_level() == 0; }, 400));
+  const std::uint64_t pop = b.cyc;  // the edge at which the shift register took byte 2
+  for (int off = -2; off <= 2; ++off) {
+    tx_setup();
+    b.idle(pop + off - 1 - b.cyc);
+    b.wr(THR, 3);
+    CHECK_EQ(b.last_access_edge, pop + off);
+    wait_tx_idle(b, 4 * b.char_cycles());
+    b.idle(b.char_cycles());
+    CHECK_EQ(b.overflow_pulses, off < 0 ? 1 : 0);
+    CHECK_EQ(b.mon.chars.size(), off < 0 ? 2 : 3);
+  }
+
+  current_test = "same cycle: RBR read as a character arrives in 16450 mode";
+  auto rx_setup = [&] {
+    b.reset();
+    b.program(1, 0x03);
+    b.send('a');
+    b.send('b');
+  };
+  rx_setup();
+  CHECK(b.run_until([&] { return b.overrun_pulses != 0; }, 1000));
+  const std::uint64_t arrive = b.cyc - 1;  // the pulse is registered: the edge before
+  for (int off = -2; off <= 2; ++off) {
+    rx_setup();
+    b.idle(arrive + off - 1 - b.cyc);
+    const std::uint8_t first = b.rd(RBR);
+    CHECK_EQ(b.last_access_edge, arrive + off);
+    b.drain_line();
+    CHECK_EQ(first, off <= 0 ? 'a' : 'b');
+    CHECK_EQ(b.overrun_pulses, off <= 0 ? 0 : 1);
+    CHECK_EQ(b.rd(LSR), off <= 0 ? 0x61 : 0x62);
+    CHECK_EQ(b.rd(RBR), 'b');
+  }
+}
+
 // ---------------------------------------------------------------- speed
 void bench_speed(std::uint64_t cycles, unsigned div) {
   current_test = "speed";
@@ -956,7 +1074,8 @@ void bench_speed(std::uint64_t cycles, unsigned div) {
   const double s = std::chrono::duration<double>(t1 - t0).count();
   const std::uint64_t n = b.cyc - start_cyc;
   const std::size_t chars = b.mon.chars.size();
-  std::printf("speed: %llu cycles in %.3f s = %.2f Mcycles/s (divisor %u, 8N1, %zu characters sent%s)\n",
+  std::printf("speed (bench harness: line decoder, AXI master): %llu cycles in %.3f s = %.2f Mcycles/s "
+              "(divisor %u, 8N1, %zu characters sent%s)\n",
               static_cast<unsigned long long>(n), s, n / s / 1e6, div, chars, b.vcd ? ", VCD on" : "");
   // Every character went out back to back.
   bool gaps = false;
@@ -964,6 +1083,30 @@ void bench_speed(std::uint64_t cycles, unsigned div) {
     if (b.mon.chars[i].start - b.mon.chars[i - 1].start != b.char_cycles()) gaps = true;
   CHECK(!gaps);
   CHECK(chars > 0);
+  b.mon.reset(fmt{}, 0);  // the decoder cannot follow the bare loop below
+  // The Verilated model alone: between the AXI refills only the two evals of a clock cycle.
+  Vuart16550_axil& top = *b.top;
+  std::uint64_t bare = 0;
+  const auto t2 = std::chrono::steady_clock::now();
+  while (bare < cycles) {
+    if (b.tx_level() < 8) {
+      const std::uint64_t c0 = b.cyc;
+      for (int k = 0; k < 8; ++k) b.wr(THR, v++);
+      bare += b.cyc - c0;
+    } else {
+      for (int k = 0; k < 64; ++k) {
+        top.clk = 0;
+        top.eval();
+        top.clk = 1;
+        top.eval();
+      }
+      bare += 64;
+    }
+  }
+  const auto t3 = std::chrono::steady_clock::now();
+  const double s2 = std::chrono::duration<double>(t3 - t2).count();
+  std::printf("speed (model alone, clock and AXI refills only): %llu cycles in %.3f s = %.2f Mcycles/s\n",
+              static_cast<unsigned long long>(bare), s2, bare / s2 / 1e6);
 }
 
 }  // namespace
@@ -1019,6 +1162,8 @@ int main(int argc, char** argv) {
   test_fcr();
   test_loopback();
   test_driver_like();
+  test_coincidences();
+  test_same_cycle();
   if (bench_cycles) bench_speed(bench_cycles, bench_div);
 
   std::printf("tb_uart16550: %llu cycles simulated, %d failure(s)\n", static_cast<unsigned long long>(b.cyc),

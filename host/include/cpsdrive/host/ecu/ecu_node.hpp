@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "cpsdrive/board/ecu_board.hpp"
@@ -33,6 +34,20 @@ namespace cpsdrive::host::ecu {
 // for 16).
 std::vector<std::uint8_t> read_checked_weights(const std::filesystem::path& path);
 
+// Which of the board's peripherals are the Verilated RTL (rtl/, board/cosim) instead of the C++ model.
+// The RTL is clocked cycle by cycle, so a board with it runs slower than the wall clock (docs/rtl.md).
+struct ecu_devices {
+  bool rtl_uart = false;
+  bool rtl_encoder = false;
+  bool rtl_gpio = false;
+  bool any_rtl() const noexcept { return rtl_uart || rtl_encoder || rtl_gpio; }
+};
+// "uart", "qei", "gpio", comma-separated, or "all" / "none". Throws std::invalid_argument naming an
+// unknown block.
+ecu_devices parse_rtl_devices(const std::string& list);
+// Whether this build has the RTL co-simulation (CPSDRIVE_RTL=ON).
+bool rtl_available() noexcept;
+
 struct ecu_node_stats {
   std::uint64_t delivered = 0;      // frames handed to the CAN controller
   std::uint64_t wheel_updates = 0;  // accepted SENSOR_ENCODER_IMU frames that moved the wheel
@@ -43,7 +58,8 @@ class ecu_node {
  public:
   // wire: what carries the CAN controller's frames; nullptr when the caller attaches one to
   // board().can() itself (board_can_bridge does, and must then go before the node).
-  ecu_node(std::vector<std::uint8_t> weights, board::can_wire* wire);
+  // Throws std::runtime_error when devices asks for RTL this build does not have.
+  ecu_node(std::vector<std::uint8_t> weights, board::can_wire* wire, const ecu_devices& devices = {});
   ecu_node(const ecu_node&) = delete;
   ecu_node& operator=(const ecu_node&) = delete;
   ~ecu_node();

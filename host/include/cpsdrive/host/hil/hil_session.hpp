@@ -31,6 +31,10 @@ struct session_options {
       20'000};            // one control period: the answer must come before the next step
   bool realtime = false;  // pace steps at 50 Hz of the link's clock
   std::chrono::milliseconds period{20};
+  // Board seconds per wall second of an ECU that runs slower than the wall clock (cpsdrive-ecu
+  // --time-scale, for a board with Verilated RTL): the steps are paced at period / time_scale of wall
+  // time. The caller scales the deadline (a wall-clock wait) the same way.
+  double time_scale = 1.0;
   int heartbeat_every_steps = 5;        // HOST_HEARTBEAT every 100 ms of control time
   std::string log_interface = "vcan0";  // the interface name in the candump log
 };

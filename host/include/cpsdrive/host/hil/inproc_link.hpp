@@ -22,7 +22,8 @@ namespace cpsdrive::host::hil {
 
 class inproc_link final : public ecu_link {
  public:
-  explicit inproc_link(std::vector<std::uint8_t> weights);
+  // devices: which of the board's peripherals are the Verilated RTL (none by default).
+  explicit inproc_link(std::vector<std::uint8_t> weights, const ecu::ecu_devices& devices = {});
   ~inproc_link() override;
   std::string name() const override { return "inproc"; }
   std::chrono::nanoseconds now() override;

@@ -16,13 +16,17 @@ bound_model bind_model(const char* name, F&& bind_more) {
     VerilatedContext context;
     std::unique_ptr<V> top;
     std::unique_ptr<VerilatedVcdC> vcd;
+    // A model's scopes unregister from the thread's current context (Verilated::threadContextp), which
+    // is whichever model was evaluated last: with several models on a board that may be one already
+    // destroyed. Each model is torn down with its own context current.
+    ~holder() {
+      Verilated::threadContextp(&context);
+      vcd.reset();
+      top.reset();
+    }
   };
   auto h = std::make_shared<holder>();
   h->context.traceEverOn(true);
-  // Trace times are written in ns (10 per board cycle): the VCD's timescale must say so, for tools
-  // that read it (sigrok-cli takes its sample rate from it).
-  h->context.timeunit(-9);
-  h->context.timeprecision(-9);
   h->top = std::make_unique<V>(&h->context, name);
   V* t = h->top.get();
   bound_model m;
