@@ -44,3 +44,14 @@ cpsdrive_add_expected_failure(ecu_rejects_bad_flag LABEL hil
 cpsdrive_add_expected_failure(ecu_without_can_names_the_interface LABEL hil
   REGEX "cpsdrive-ecu: .*vcan9"
   COMMAND $<TARGET_FILE:cpsdrive-ecu> --interface vcan9)
+# The RTL switches, named when wrong: an unknown block (exit 2 for both programs), a time scale where
+# the ECU runs in board time anyway.
+cpsdrive_add_expected_failure(hil_rejects_unknown_rtl_block LABEL hil
+  REGEX "--ecu-rtl: RTL block 'uart16650' is not one of uart, qei, gpio, all, none"
+  COMMAND $<TARGET_FILE:cpsdrive> hil --bus inproc --ecu-rtl uart16650)
+cpsdrive_add_expected_failure(hil_rejects_time_scale_in_process LABEL hil
+  REGEX "--time-scale: the in-process ECU runs in board time already"
+  COMMAND $<TARGET_FILE:cpsdrive> hil --bus inproc --time-scale 0.5)
+cpsdrive_add_expected_failure(ecu_rejects_unknown_rtl_block LABEL hil
+  REGEX "cpsdrive-ecu: --rtl: RTL block 'can' is not one of"
+  COMMAND $<TARGET_FILE:cpsdrive-ecu> --rtl uart,can)

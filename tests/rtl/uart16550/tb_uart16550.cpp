@@ -1015,14 +1015,17 @@ void test_same_cycle() {
     b.wr(THR, 1);  // shift register
     b.wr(THR, 2);  // THR: full
   };
+  // The setup is deterministic: times are counted from its end.
   tx_setup();
+  std::uint64_t base = b.cyc;
   CHECK(b.run_until([&] { return b.tx_level() == 0; }, 400));
-  const std::uint64_t pop = b.cyc;  // the edge at which the shift register took byte 2
+  const std::uint64_t pop = b.cyc - base;  // the edge at which the shift register took byte 2
   for (int off = -2; off <= 2; ++off) {
     tx_setup();
-    b.idle(pop + off - 1 - b.cyc);
+    base = b.cyc;
+    b.idle(pop + off - 1);
     b.wr(THR, 3);
-    CHECK_EQ(b.last_access_edge, pop + off);
+    CHECK_EQ(b.last_access_edge - base, pop + off);
     wait_tx_idle(b, 4 * b.char_cycles());
     b.idle(b.char_cycles());
     CHECK_EQ(b.overflow_pulses, off < 0 ? 1 : 0);
@@ -1037,13 +1040,15 @@ void test_same_cycle() {
     b.send('b');
   };
   rx_setup();
+  base = b.cyc;
   CHECK(b.run_until([&] { return b.overrun_pulses != 0; }, 1000));
-  const std::uint64_t arrive = b.cyc - 1;  // the pulse is registered: the edge before
+  const std::uint64_t arrive = b.cyc - base;  // the pulse is high right after the edge of the loss
   for (int off = -2; off <= 2; ++off) {
     rx_setup();
-    b.idle(arrive + off - 1 - b.cyc);
+    base = b.cyc;
+    b.idle(arrive + off - 1);
     const std::uint8_t first = b.rd(RBR);
-    CHECK_EQ(b.last_access_edge, arrive + off);
+    CHECK_EQ(b.last_access_edge - base, arrive + off);
     b.drain_line();
     CHECK_EQ(first, off <= 0 ? 'a' : 'b');
     CHECK_EQ(b.overrun_pulses, off <= 0 ? 0 : 1);

@@ -32,6 +32,9 @@
 namespace cpsdrive::board {
 
 struct ecu_board_options {
+  ecu_board_options() = default;
+  explicit ecu_board_options(std::vector<std::uint8_t> image) : weights(std::move(image)) {}
+
   std::vector<std::uint8_t> weights;              // the weight image file's bytes, put in the flash
   unsigned wdt_width = wdt_model::default_width;  // first expiry after 2^width cycles (42 ms at 22)
   // Empty: the C++ model. The UART must have the board's 4-byte register stride, the encoder the
