@@ -29,6 +29,13 @@ foreach(block_top uart16550:uart16550_axil qei:qei_axil gpio:gpio_axil)
             --out ${CMAKE_CURRENT_BINARY_DIR}/synth_${block}.json ${CPSDRIVE_RTL_${block}_SOURCES})
 endforeach()
 
+# The budget is a verdict: a block over it fails, and says which figure.
+cpsdrive_add_expected_failure(synth_budget_is_enforced LABEL rtl
+  REGEX "gpio over its cell budget: luts [0-9]+ > budget 100; flip_flops [0-9]+ > budget 100"
+  COMMAND ${rtl_python} ${PROJECT_SOURCE_DIR}/rtl/synth/rtl_synth.py --block gpio --top gpio_axil
+          --budget ${CMAKE_CURRENT_SOURCE_DIR}/tight_budget.json --out ${CMAKE_CURRENT_BINARY_DIR}/synth_tight.json
+          ${CPSDRIVE_RTL_gpio_SOURCES})
+
 # ---------------------------------------------------------------- the drivers' tests on the RTL
 set(fw_tests ${PROJECT_SOURCE_DIR}/tests/firmware)
 cpsdrive_add_catch_test(test_uart16550_driver_rtl LABEL rtl SOURCES ${fw_tests}/uart16550/test_uart16550_driver.cpp

@@ -30,9 +30,9 @@ class qei_rtl final : public encoder_device, private pin_owner {
  public:
   // The glitch filter's length (cycles a level must hold) the RTL is built with.
   static constexpr unsigned filter_cycles = 3;
-  // Cycles from a pin change to the register and interrupt that show it, at SDIV 0 (two synchronizer
-  // stages, the filter, the sample, the decode).
-  static constexpr unsigned input_latency = 2 + filter_cycles + 3;
+  // Cycles from a pin change to the register and interrupt that show it, at SDIV 0: two synchronizer
+  // stages, the filter, the decode (6 edges in all), and two to spare.
+  static constexpr unsigned input_latency = 2 + filter_cycles + 1 + 2;
 
   // Throws std::invalid_argument for 0 lines or more than 2^28, as the model.
   explicit qei_rtl(std::uint32_t lines_per_rev = 256);

@@ -91,8 +91,6 @@ class verilated_block {
   void start_trace(const std::string& path);
   void stop_trace();
 
-  std::uint64_t cycles_clocked() const noexcept { return now_; }
-
  private:
   void edge();  // clk high after the inputs settled with clk low
 
