@@ -3,11 +3,14 @@
 
 #include <fcntl.h>
 #include <stdlib.h>
+#include <sys/ioctl.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
+#include <thread>
 #include <filesystem>
 #include <stdexcept>
 
@@ -36,6 +39,17 @@ bool write_all(int fd, const std::uint8_t* p, std::size_t n) {
 
 uart_outputs::~uart_outputs() {
   if (log_fd_ >= 0) ::close(log_fd_);
+  // Closing the master hangs the pty up, and the hangup discards what its reader (a monitor on the
+  // pty) has not read yet: the last record of a run was lost that way. So the bytes still queued for
+  // the reader get up to a second to be read first (FIONREAD on the slave: its unread input). The
+  // kernel moves what the master wrote into that queue from a work queue, a moment later: the first
+  // look waits 50 ms for it.
+  if (pty_slave_ >= 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (int i = 0; pty_slave_ >= 0 && i < 200; ++i) {
+    int queued = 0;
+    if (::ioctl(pty_slave_, FIONREAD, &queued) != 0 || queued <= 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
   if (pty_slave_ >= 0) ::close(pty_slave_);
   if (pty_master_ >= 0) ::close(pty_master_);
   if (!link_.empty()) {

@@ -10,6 +10,18 @@
 // Several things can happen in one clock cycle (a bus access, a character arriving, the shift
 // register finishing); none is lost. A register read reports the state before the cycle's edge,
 // and what arrives in that same cycle stays pending for the next read.
+//
+// Timing against the model's instantaneous events (clock edges counted from the access's edge E):
+//   THR write to an idle transmitter: the shift register loads at E+1, sout shows the start bit
+//     after edge E+2, so every character's stop bit ends on sout 2 cycles after the model's
+//     stop_end; back-to-back characters are exactly char_cycles apart.
+//   Receiver: a character enters the RX FIFO at the edge 3 cycles after its first stop bit ended
+//     on sin (2 in the synchronizer, 1 to detect the start bit); the character timeout comes
+//     4 character times after that edge, or after the edge of the last RBR read.
+//   Modem inputs reach MSR 3 edges after they change (synchronizer). Hold rst for at least 3
+//     cycles: MSR 7:4 then come out of reset equal to the pins, with no delta.
+//   rx_overrun_pulse / tx_overflow_pulse are high for the one cycle after the edge that lost the
+//     character (one cycle per lost character).
 `default_nettype none
 
 module uart16550_core #(
@@ -248,10 +260,11 @@ module uart16550_core #(
     end
   end
 
-  // THR empty latch. Set when the shift register takes the last FIFO byte; cleared by a THR write
-  // and by the IIR read that reports it; ETBEI turned on with THR empty sets it at once (8250
-  // behaviour drivers rely on), turned off forgets it; FCR0 changing makes it immediate (as ETBEI
-  // says); a TX reset of a non-empty FIFO empties THR, so sets it.
+  // THR empty latch (the model's thre_pending_). Set when the shift register takes the last FIFO
+  // byte; cleared by a THR write and by the IIR read that reports it; ETBEI turned on with THR
+  // empty sets it at once (8250 behaviour drivers rely on), turned off forgets it; changing FCR0
+  // makes the next THR-empty interrupt immediate; a TX reset of a non-empty FIFO empties THR, so
+  // sets it. In one cycle the shift register's pop comes first, then the access (model order).
   always @(posedge clk) begin
     if (rst) begin
       thre_pending <= 1'b0;
@@ -371,19 +384,32 @@ module uart16550_core #(
     parity_bit = stick ? !eps : (eps ? data_xor : !data_xor);
   endfunction
 
-  reg [8:0] frame_new;
-  reg [7:0] last_new;
-  always @* begin
-    case (lcr[1:0])
-      2'd0:    frame_new = {3'b111, !lcr[3] || parity_bit(lcr[4], lcr[5], ^tx_head[4:0]), tx_head[4:0]};
-      2'd1:    frame_new = {2'b11,  !lcr[3] || parity_bit(lcr[4], lcr[5], ^tx_head[5:0]), tx_head[5:0]};
-      2'd2:    frame_new = {1'b1,   !lcr[3] || parity_bit(lcr[4], lcr[5], ^tx_head[6:0]), tx_head[6:0]};
-      default: frame_new = {        !lcr[3] || parity_bit(lcr[4], lcr[5], ^tx_head[7:0]), tx_head[7:0]};
-    endcase
-    // Sixteenths in the character, minus 1: 16 * (start + data + parity) + 16, 24 or 32 of stop.
-    last_new = {(4'd6 + {2'b00, lcr[1:0]} + {3'b000, lcr[3]}), 4'b0000} - 8'd1 +
-               (!lcr[2] ? 8'd16 : (lcr[1:0] == 2'd0 ? 8'd24 : 8'd32));
-  end
+  // The bits after the start bit: the word, the parity bit (PEN) and stop 1s. A function, not an
+  // always @* block: it is only evaluated when a character is loaded (Verilator speed).
+  function [8:0] frame_of(input [1:0] wls, input pen, input eps, input stick, input [7:0] d);
+    reg p;
+    begin
+      case (wls)
+        2'd0:    p = parity_bit(eps, stick, ^d[4:0]);
+        2'd1:    p = parity_bit(eps, stick, ^d[5:0]);
+        2'd2:    p = parity_bit(eps, stick, ^d[6:0]);
+        default: p = parity_bit(eps, stick, ^d[7:0]);
+      endcase
+      p = p || !pen;
+      case (wls)
+        2'd0:    frame_of = {3'b111, p, d[4:0]};
+        2'd1:    frame_of = {2'b11, p, d[5:0]};
+        2'd2:    frame_of = {1'b1, p, d[6:0]};
+        default: frame_of = {p, d[7:0]};
+      endcase
+    end
+  endfunction
+
+  // Sixteenths in the character, minus 1: 16 * (start + data + parity) + 16, 24 or 32 of stop.
+  function [7:0] last_of(input [1:0] wls, input stb, input pen);
+    last_of = {(4'd6 + {2'b00, wls} + {3'b000, pen}), 4'b0000} - 8'd1 +
+              (!stb ? 8'd16 : (wls == 2'd0 ? 8'd24 : 8'd32));
+  endfunction
 
   always @(posedge clk) begin
     if (rst) begin
@@ -401,8 +427,8 @@ module uart16550_core #(
       tx_presc <= divm1;
       tx_divm1 <= divm1;
       tx_six   <= 8'd0;
-      tx_last  <= last_new;
-      tx_frame <= frame_new;
+      tx_last  <= last_of(lcr[1:0], lcr[2], lcr[3]);
+      tx_frame <= frame_of(lcr[1:0], lcr[3], lcr[4], lcr[5], tx_head);
     end else if (tx_end) begin
       tsr_busy <= 1'b0;
       tx_ser   <= 1'b1;

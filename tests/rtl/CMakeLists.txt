@@ -78,11 +78,26 @@ cpsdrive_warnings(rtl_cosim_speed)
 # ---------------------------------------------------------------- the blocks' own self-checking test benches
 # Each drives its Verilated AXI top cycle by cycle beside a C++ reference of the block's model and checks
 # every edge and every read (the header of each names what it covers); `--vcd FILE` traces it.
-foreach(block qei gpio)
-  add_executable(tb_${block} ${block}/tb_${block}.cpp)
-  target_link_libraries(tb_${block} PRIVATE cpsdrive_rtl_models)
-  cpsdrive_warnings(tb_${block})
-  cpsdrive_add_program_test(tb_${block} LABEL rtl COMMAND $<TARGET_FILE:tb_${block}>)
+# The models are verilated with --trace (VM_TRACE). The UART's benches run once per register stride,
+# and its lockstep bench runs the RTL beside the real C++ model on random traffic.
+function(cpsdrive_rtl_bench name source)
+  cmake_parse_arguments(ARG "" "" "DEFINES;LIBS" ${ARGN})
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE cpsdrive_rtl_models ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE VM_TRACE=1 ${ARG_DEFINES})
+  cpsdrive_warnings(${name})
+  cpsdrive_add_program_test(${name} LABEL rtl COMMAND $<TARGET_FILE:${name}>)
+endfunction()
+cpsdrive_rtl_bench(tb_qei qei/tb_qei.cpp)
+cpsdrive_rtl_bench(tb_gpio gpio/tb_gpio.cpp)
+foreach(shift_offset 2:0x1000 0:0)
+  string(REPLACE ":" ";" so ${shift_offset})
+  list(GET so 0 shift)
+  list(GET so 1 offset)
+  cpsdrive_rtl_bench(tb_uart16550_s${shift} uart16550/tb_uart16550.cpp
+                     DEFINES TB_REG_SHIFT=${shift} TB_REG_OFFSET=${offset})
+  cpsdrive_rtl_bench(tb_uart16550_model_lockstep_s${shift} uart16550/tb_uart16550_diff.cpp
+                     DEFINES TB_REG_SHIFT=${shift} TB_REG_OFFSET=${offset} LIBS cpsdrive_board_uart16550)
 endforeach()
 
 # ---------------------------------------------------------------- a short HIL run with the RTL on the board

@@ -3,15 +3,18 @@
 // characters, parity and framing errors, breaks, false starts), the modem inputs; it decodes the
 // serial output itself (every cycle of every bit, data, parity, stop bits, character spacing) and
 // checks register values against the rules of the project's C++ model (firmware/board/uart16550,
-// tests/firmware/uart16550/test_uart16550_model.cpp): reset values, DLAB, decoding, THRE/TEMT,
-// FIFOs and their overflow/overrun, LSR errors and bit 7, IIR sources and priorities, trigger
-// levels, the character timeout, MSR deltas, loopback, FCR resets.
+// tests/firmware/uart16550/test_uart16550_model.cpp): reset values, DLAB, decoding and byte lanes,
+// THRE/TEMT, FIFOs and their overflow/overrun, LSR errors and bit 7, IIR sources and priorities,
+// trigger levels, the character timeout (to the cycle), MSR deltas, loopback, FCR resets; and that
+// accesses landing in the very cycle of a line event lose nothing. tb_uart16550_diff.cpp compares
+// the RTL with the model itself on random traffic.
 //
 // Built twice, for the board's 4-byte stride and for a byte-wide 16550:
 //   verilator ... -GREG_SHIFT=2 -CFLAGS -DTB_REG_SHIFT=2   (and 0 / 0)
 // Usage: tb_uart16550 [--vcd FILE] [--bench CYCLES] [--bench-divisor N]
 //   --bench: after the checks, measure clock cycles per second while the UART transmits
-//   continuously (FIFO kept filled over AXI), and print it.
+//   continuously (TX FIFO kept filled over AXI, 8N1 at --bench-divisor), once through the bench's
+//   harness (line decoder on) and once with only the two evals per cycle between refills.
 // Exit status 0 when every check passed; each failed check prints what differed.
 #include <chrono>
 #include <cstdint>
@@ -117,6 +120,8 @@ void test_decoding() {
   const std::uint32_t span = 8u << reg_shift;
   for (std::uint32_t a : {0x0000u, reg_base - 4u, reg_base - 1u, reg_base + span, reg_base + span + 7u,
                           reg_base + 0x0FF0u, 0xFFFCu}) {
+    a &= 0xFFFFu;
+    if (((a - reg_base) & 0xFFFFu) < span) continue;  // (a REG_OFFSET near 0 or the window's end)
     CHECK_EQ(b.axi_read(a), 0);
     b.axi_write(a, 0xFFFFFFFF, 0xF);
   }
@@ -1081,7 +1086,7 @@ void bench_speed(std::uint64_t cycles, unsigned div) {
   const std::size_t chars = b.mon.chars.size();
   std::printf("speed (bench harness: line decoder, AXI master): %llu cycles in %.3f s = %.2f Mcycles/s "
               "(divisor %u, 8N1, %zu characters sent%s)\n",
-              static_cast<unsigned long long>(n), s, n / s / 1e6, div, chars, b.vcd ? ", VCD on" : "");
+              static_cast<unsigned long long>(n), s, static_cast<double>(n) / s / 1e6, div, chars, b.vcd ? ", VCD on" : "");
   // Every character went out back to back.
   bool gaps = false;
   for (std::size_t i = 1; i < chars; ++i)
@@ -1111,7 +1116,7 @@ void bench_speed(std::uint64_t cycles, unsigned div) {
   const auto t3 = std::chrono::steady_clock::now();
   const double s2 = std::chrono::duration<double>(t3 - t2).count();
   std::printf("speed (model alone, clock and AXI refills only): %llu cycles in %.3f s = %.2f Mcycles/s\n",
-              static_cast<unsigned long long>(bare), s2, bare / s2 / 1e6);
+              static_cast<unsigned long long>(bare), s2, static_cast<double>(bare) / s2 / 1e6);
 }
 
 }  // namespace
@@ -1134,12 +1139,7 @@ int main(int argc, char** argv) {
   }
   bench b;
   S = &b;
-  if (vcd_file) {
-    b.ctx->traceEverOn(true);
-    b.vcd = new VerilatedVcdC;
-    b.top->trace(b.vcd, 99);
-    b.vcd->open(vcd_file);
-  }
+  if (vcd_file && !b.open_vcd(vcd_file)) return 2;
   std::printf("tb_uart16550: REG_SHIFT %u, registers at 0x%04x\n", reg_shift, reg_base);
 
   test_reset_values();

@@ -14,19 +14,45 @@
 #include <utility>
 #include <vector>
 
-#include "Vuart16550_axil.h"
-#include "Vuart16550_axil___024root.h"
 #include "verilated.h"
+#if VM_TRACE
 #include "verilated_vcd_c.h"
+#endif
 
 #ifndef TB_REG_SHIFT
-#define TB_REG_SHIFT 2
+#define TB_REG_SHIFT 2  // must match the Verilated -GREG_SHIFT
+#endif
+#ifndef TB_REG_OFFSET
+#define TB_REG_OFFSET 0x1000  // must match -GREG_OFFSET (the top's default)
+#endif
+
+// The build verilates the top once per stride (rtl/CMakeLists.txt): pick that verilation's classes.
+#if TB_REG_SHIFT == 0
+#include "Vuart16550_axil_s0.h"
+#include "Vuart16550_axil_s0___024root.h"
+using Vuart16550_axil = Vuart16550_axil_s0;
+using Vuart16550_axil___024root = Vuart16550_axil_s0___024root;
+#else
+#include "Vuart16550_axil_s2.h"
+#include "Vuart16550_axil_s2___024root.h"
+using Vuart16550_axil = Vuart16550_axil_s2;
+using Vuart16550_axil___024root = Vuart16550_axil_s2___024root;
 #endif
 
 namespace tb {
 
+#if VM_TRACE
+using vcd_file = VerilatedVcdC;
+#else
+// Verilated without --trace: --vcd is refused.
+struct vcd_file {
+  void dump(std::uint64_t) {}
+  void close() {}
+};
+#endif
+
 constexpr unsigned reg_shift = TB_REG_SHIFT;
-constexpr std::uint32_t reg_base = 0x1000;  // REG_OFFSET (the top's default)
+constexpr std::uint32_t reg_base = TB_REG_OFFSET;
 
 // Register indices (PC16550D A2..A0).
 constexpr unsigned RBR = 0, THR = 0, DLL = 0, IER = 1, DLM = 1, IIR = 2, FCR = 2, LCR = 3, MCR = 4, LSR = 5,
@@ -186,7 +212,7 @@ struct line_monitor {
 struct bench {
   std::unique_ptr<VerilatedContext> ctx;
   std::unique_ptr<Vuart16550_axil> top;
-  VerilatedVcdC* vcd = nullptr;
+  vcd_file* vcd = nullptr;
   std::uint64_t cyc = 0;
   line_driver drv;
   line_monitor mon;
@@ -205,6 +231,20 @@ struct bench {
       delete vcd;
     }
     top->final();
+  }
+
+  // --vcd FILE: a trace of every signal, two samples a clock cycle.
+  bool open_vcd(const char* file) {
+#if VM_TRACE
+    ctx->traceEverOn(true);
+    vcd = new VerilatedVcdC;
+    top->trace(vcd, 99);
+    vcd->open(file);
+    return true;
+#else
+    std::fprintf(stderr, "--vcd %s: this bench was Verilated without --trace\n", file);
+    return false;
+#endif
   }
 
   Vuart16550_axil___024root& root() { return *top->rootp; }

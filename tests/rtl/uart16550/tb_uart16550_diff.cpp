@@ -302,12 +302,7 @@ int main(int argc, char** argv) {
   }
   bench b;
   S = &b;
-  if (vcd_file) {
-    b.ctx->traceEverOn(true);
-    b.vcd = new VerilatedVcdC;
-    b.top->trace(b.vcd, 99);
-    b.vcd->open(vcd_file);
-  }
+  if (vcd_file && !b.open_vcd(vcd_file)) return 2;
   current_test = "lockstep with the C++ model";
   unsigned done = 0;
   for (unsigned r = 0; r < runs && failures == 0; ++r, ++done) {

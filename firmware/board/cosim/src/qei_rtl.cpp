@@ -68,18 +68,12 @@ void qei_rtl::bring_to_bus_time() {
 
 std::uint32_t qei_rtl::read(std::uint32_t offset, unsigned bytes) {
   bring_to_bus_time();
-  const std::uint32_t word = blk_.axil_read(offset & ~3u);
-  if (bytes >= 4) return word;
-  const std::uint32_t mask = bytes == 1 ? 0xFFu : 0xFFFFu;
-  return (word >> (8u * (offset & 3u))) & mask;
+  return blk_.read_bytes(offset, bytes);
 }
 
 void qei_rtl::write(std::uint32_t offset, std::uint32_t value, unsigned bytes) {
   bring_to_bus_time();
-  const unsigned lane = offset & 3u;
-  const unsigned n = std::min(bytes, 4u - lane);
-  const auto strb = static_cast<std::uint8_t>(((1u << n) - 1u) << lane);
-  blk_.axil_write(offset, value << (8u * lane), strb);
+  blk_.write_bytes(offset, value, bytes);
 }
 
 void qei_rtl::advance_to(cycles now) {

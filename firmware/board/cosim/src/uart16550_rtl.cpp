@@ -103,18 +103,12 @@ void uart16550_rtl::bring_to_bus_time() {
 
 std::uint32_t uart16550_rtl::read(std::uint32_t offset, unsigned bytes) {
   bring_to_bus_time();
-  const std::uint32_t word = blk_.axil_read(axi_address(offset));
-  const unsigned lane = offset & 3u;
-  const std::uint32_t mask = bytes >= 4 ? 0xFFFFFFFFu : (1u << (8u * bytes)) - 1u;
-  return (word >> (8u * lane)) & mask;
+  return blk_.read_bytes(axi_address(offset), bytes);
 }
 
 void uart16550_rtl::write(std::uint32_t offset, std::uint32_t value, unsigned bytes) {
   bring_to_bus_time();
-  const unsigned lane = offset & 3u;
-  const unsigned n = std::min(bytes, 4u - lane);
-  const auto strb = static_cast<std::uint8_t>(((1u << n) - 1u) << lane);
-  blk_.axil_write(axi_address(offset), value << (8u * lane), strb);
+  blk_.write_bytes(axi_address(offset), value, bytes);
 }
 
 void uart16550_rtl::advance_to(cycles now) {
@@ -190,13 +184,6 @@ void uart16550_rtl::observe_pins(cycles edge) {
 }
 
 // ---------------------------------------------------------------- the host's side
-
-std::vector<std::uint8_t> uart16550_rtl::transmitted_bytes() const {
-  std::vector<std::uint8_t> out;
-  out.reserve(line_.size());
-  for (const uart_line_char& c : line_) out.push_back(c.data);
-  return out;
-}
 
 void uart16550_rtl::schedule_rx(cycles stop_end, std::uint8_t data, uart_rx_flags flags) {
   const std::uint8_t lcr = *sig_->lcr;

@@ -114,10 +114,25 @@ void verilated_block::power_on() {
   now_ = 0;  // board time starts with the block out of reset
 }
 
+std::uint32_t verilated_block::read_bytes(std::uint32_t addr, unsigned bytes) {
+  const std::uint32_t word = axil_read(addr);
+  const unsigned lane = addr & 3u;
+  const std::uint32_t mask = bytes >= 4 ? 0xFFFFFFFFu : (1u << (8u * bytes)) - 1u;
+  return (word >> (8u * lane)) & mask;
+}
+
+void verilated_block::write_bytes(std::uint32_t addr, std::uint32_t value, unsigned bytes) {
+  const unsigned lane = addr & 3u;
+  const unsigned n = bytes < 4u - lane ? bytes : 4u - lane;
+  const auto strb = static_cast<std::uint8_t>(((1u << n) - 1u) << lane);
+  axil_write(addr, value << (8u * lane), strb);
+}
+
 void verilated_block::pulse_reset() {
+  // Long enough for every synchronizer to fill with the pins' levels (the UART's modem inputs come out
+  // of reset as they are, without deltas): three stages and one to spare.
   *model_.ports.rst_n = 0;
-  cycle();
-  cycle();
+  for (int i = 0; i < 4; ++i) cycle();
   *model_.ports.rst_n = 1;
 }
 

@@ -337,10 +337,10 @@ cycles uart16550_model::next_event() const {
 
 // ---------------------------------------------------------------- host side
 
-std::vector<std::uint8_t> uart16550_model::transmitted_bytes() const {
+std::vector<std::uint8_t> line_bytes(const std::vector<uart_line_char>& line) {
   std::vector<std::uint8_t> out;
-  out.reserve(line_.size());
-  for (const uart_line_char& c : line_) out.push_back(c.data);
+  out.reserve(line.size());
+  for (const uart_line_char& c : line) out.push_back(c.data);
   return out;
 }
 

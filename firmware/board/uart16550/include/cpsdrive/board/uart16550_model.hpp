@@ -38,6 +38,9 @@ struct uart_line_char {
 // or 2 stop bits, 16 reference-clock cycles per bit and divisor (0 while the divisor is 0).
 cycles uart_char_cycles(std::uint8_t lcr, std::uint16_t divisor) noexcept;
 
+// The bytes of a line's characters, in order.
+std::vector<std::uint8_t> line_bytes(const std::vector<uart_line_char>& line);
+
 class uart16550_model final : public uart_device {
  public:
   explicit uart16550_model(std::uint8_t reg_shift = fw::board::uart_reg_shift,
@@ -64,7 +67,7 @@ class uart16550_model final : public uart_device {
   // ------------------------------------------------------------ the host's side of the line
   // What the transmitter has sent, in order (not in loopback: the line then stays marking).
   const std::vector<uart_line_char>& transmitted() const noexcept { return line_; }
-  std::vector<std::uint8_t> transmitted_bytes() const override;
+  std::vector<std::uint8_t> transmitted_bytes() const override { return line_bytes(line_); }
   void clear_transmitted() override { line_.clear(); }
 
   // One character whose stop bit ends at board time `stop_end` (>= now): it enters the receiver

@@ -51,7 +51,7 @@ class uart16550_rtl final : public uart_device, private pin_owner {
 
   // ------------------------------------------------------------ the host's side of the line (as the model)
   const std::vector<uart_line_char>& transmitted() const noexcept { return line_; }
-  std::vector<std::uint8_t> transmitted_bytes() const override;
+  std::vector<std::uint8_t> transmitted_bytes() const override { return line_bytes(line_); }
   void clear_transmitted() override { line_.clear(); }
   // Throws std::invalid_argument for a character that would start in the past or overlap the one
   // before (a wire carries one at a time), std::logic_error for a parity error on a line without

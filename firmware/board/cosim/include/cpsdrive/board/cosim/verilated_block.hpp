@@ -79,8 +79,12 @@ class verilated_block {
   // handshake is an RTL bug the firmware would hang on).
   void axil_write(std::uint32_t addr, std::uint32_t data, std::uint8_t strb);
   std::uint32_t axil_read(std::uint32_t addr);
+  // A board access of 1, 2 or 4 bytes at addr as the bus makes it: a read returns those bytes of the
+  // word (from their lanes, right-aligned), a write puts value on them under their strobes.
+  std::uint32_t read_bytes(std::uint32_t addr, unsigned bytes);
+  void write_bytes(std::uint32_t addr, std::uint32_t value, unsigned bytes);
 
-  // ARESETn low for two cycles, then high (board reset).
+  // ARESETn low for four cycles, then high (board reset).
   void pulse_reset();
   // The reset at power-on, after which board time is 0: the owner calls it once its own members,
   // which drive_pins reads, exist (the block's constructor cannot: the owner is still being built).
