@@ -1,6 +1,18 @@
 # cpsdrive_add_catch_test(<name> LABEL <component> SOURCES <files...> [LIBS <targets...>])
 # Builds one Catch2 test program, registers each TEST_CASE with CTest and tags it with the
 # component label (base, hls, sim, scr, cli, rl, can, uml, firmware, hil, rtl) so `ctest -L hls` runs one part.
+# Every -O0 test program reuses one precompiled Catch2 header: parsing catch.hpp costs about 1.5 s per
+# test source, a precompiled one 0.3 s, and the suite has about 110 test sources per preset. The header
+# is built with the test programs' flags (-O0, the project's warnings: -Wpedantic changes the predefined
+# macros; the preset's sanitizers), as GCC requires to use it.
+if(CPSDRIVE_BUILD_TESTS AND NOT TARGET cpsdrive_catch_pch)
+  add_library(cpsdrive_catch_pch OBJECT ${CMAKE_CURRENT_LIST_DIR}/catch_pch.cpp)
+  target_link_libraries(cpsdrive_catch_pch PRIVATE Catch2::Catch2)
+  cpsdrive_warnings(cpsdrive_catch_pch)
+  target_compile_options(cpsdrive_catch_pch PRIVATE -O0)
+  target_precompile_headers(cpsdrive_catch_pch PRIVATE <catch2/catch.hpp>)
+endif()
+
 function(cpsdrive_add_catch_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_LABEL)
@@ -16,6 +28,7 @@ function(cpsdrive_add_catch_test name)
   # (docs/testing.md, "Build time").
   if(NOT ARG_LABEL STREQUAL "hls")
     target_compile_options(${name} PRIVATE -O0)
+    target_precompile_headers(${name} REUSE_FROM cpsdrive_catch_pch)
   endif()
   catch_discover_tests(${name} TEST_PREFIX "${ARG_LABEL}/" PROPERTIES LABELS ${ARG_LABEL})
 endfunction()

@@ -25,11 +25,12 @@ cpsdrive_verilated_model(cpsdrive_rtl_models PREFIX Vgpio_axil TOP gpio_axil TRA
                          SOURCES ${CPSDRIVE_RTL_gpio_SOURCES} WAIVERS ${CPSDRIVE_RTL_gpio_WAIVERS})
 # Verilator's headers and the generated ones are third-party code to the project's warnings.
 set_target_properties(cpsdrive_rtl_models PROPERTIES SYSTEM TRUE POSITION_INDEPENDENT_CODE OFF)
+cpsdrive_verilator_runtime_only_once(cpsdrive_rtl_models)
 
 # The mutant UART (tests/rtl: the drivers' tests must fail on it): the shipped core with its TX FIFO
 # "full" one entry early, an off-by-one in the FIFO count check, made here from the real source so the
 # mutant always follows it. The mutant's classes have the real ones' names; only the mutant's own test
-# program links them.
+# program links them. Verilated without tracing: nobody traces it.
 if(CPSDRIVE_BUILD_TESTS)
   set(core_v ${CMAKE_CURRENT_SOURCE_DIR}/uart16550/uart16550_core.v)
   file(READ ${core_v} core_text)
@@ -45,11 +46,12 @@ if(CPSDRIVE_BUILD_TESTS)
   list(FILTER mutant_sources EXCLUDE REGEX "uart16550_core\\.v$")
   list(APPEND mutant_sources ${mutant_dir}/uart16550_core.v)
   add_library(cpsdrive_rtl_models_mutant STATIC)
-  cpsdrive_verilated_model(cpsdrive_rtl_models_mutant PREFIX Vuart16550_axil_s2 TOP uart16550_axil TRACE
+  cpsdrive_verilated_model(cpsdrive_rtl_models_mutant PREFIX Vuart16550_axil_s2 TOP uart16550_axil
                            SOURCES ${mutant_sources} WAIVERS ${CPSDRIVE_RTL_uart16550_WAIVERS}
                            PARAMS REG_SHIFT=2 REG_OFFSET=4096)
-  cpsdrive_verilated_model(cpsdrive_rtl_models_mutant PREFIX Vuart16550_axil_s0 TOP uart16550_axil TRACE
+  cpsdrive_verilated_model(cpsdrive_rtl_models_mutant PREFIX Vuart16550_axil_s0 TOP uart16550_axil
                            SOURCES ${mutant_sources} WAIVERS ${CPSDRIVE_RTL_uart16550_WAIVERS}
                            PARAMS REG_SHIFT=0 REG_OFFSET=0)
   set_target_properties(cpsdrive_rtl_models_mutant PROPERTIES SYSTEM TRUE)
+  cpsdrive_verilator_runtime_only_once(cpsdrive_rtl_models_mutant)
 endif()

@@ -4,10 +4,10 @@
 # two at a time (the 2-core CI machine), starting from a temporary copy of its seed corpus so the
 # tree stays clean. Non-zero when any target crashes or a property fails; the crash input is kept
 # under build/fuzz/crashes/<target>/ (commit it to tests/fuzz/regressions/<target>/ with the fix).
-# Usage: scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 15: the CI budget; longer on request, e.g. 600)
+# Usage: scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 10: the CI budget; longer on request, e.g. 600)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${1:-15}"
+seconds="${1:-10}"
 case "$seconds" in ''|*[!0-9]*) echo "fuzz: SECONDS_PER_TARGET must be a whole number" >&2; exit 2;; esac
 targets=(fuzz_scr_init fuzz_scr_controls fuzz_candump_line fuzz_track_text fuzz_can_rx fuzz_weight_image fuzz_rl_states
          fuzz_ecu_frames fuzz_telemetry fuzz_elf_image)

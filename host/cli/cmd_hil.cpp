@@ -136,8 +136,9 @@ int run_hil(hil_options& o) {
   if (vcan) {
     link = std::make_unique<hil::socketcan_link>(o.interface);
     const std::string program = o.ecu.empty() ? program_directory() + "/cpsdrive-ecu" : o.ecu;
-    std::vector<std::string> args{"--interface", o.ecu_interface, "--weights", o.weights,
-                                  "--rtl",       o.ecu_rtl,       "--time-scale", std::to_string(o.time_scale)};
+    std::vector<std::string> args{
+        "--interface", o.ecu_interface, "--weights",    o.weights,
+        "--rtl",       o.ecu_rtl,       "--time-scale", std::to_string(o.time_scale)};
     if (!o.uart_log.empty()) args.insert(args.end(), {"--uart-log", o.uart_log});
     if (!o.ecu_pty.empty()) args.insert(args.end(), {"--pty-link", o.ecu_pty});
     if (!o.ecu_stats.empty()) {
@@ -366,8 +367,9 @@ command_runner setup_hil(CLI::App& app) {
   opts.real("--deadline-ms", o->deadline_ms, 0.1, 1000.0, "MS",
             "per step: SENSOR frames out to ACTUATION in");
   opts.flag("--realtime", o->realtime, "pace the steps at 50 Hz of wall time, as a car would");
-  opts.text("--ecu-rtl", o->ecu_rtl, "LIST",
-            "the ECU board's peripherals as Verilated RTL: uart, qei, gpio (comma-separated), all (docs/rtl.md)");
+  opts.text(
+      "--ecu-rtl", o->ecu_rtl, "LIST",
+      "the ECU board's peripherals as Verilated RTL: uart, qei, gpio (comma-separated), all (docs/rtl.md)");
   opts.real("--time-scale", o->time_scale, 0.0001, 1.0, "S",
             "board seconds per wall second of the ECU process (--bus vcan): below 1 for an RTL board");
   opts.text("--log", o->log, "FILE", "the bus traffic as a candump -L log (default hil-bus.log)");

@@ -10,9 +10,9 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
-#include <thread>
 #include <filesystem>
 #include <stdexcept>
+#include <thread>
 
 namespace cpsdrive::ecu_app {
 namespace {

@@ -85,6 +85,9 @@ function(cpsdrive_rtl_bench name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE cpsdrive_rtl_models ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE VM_TRACE=1 ${ARG_DEFINES})
+  # A bench's time is in the Verilated model it drives, which has its own flags: -O1 compiles the bench
+  # in half the time of the preset's -O3.
+  target_compile_options(${name} PRIVATE -O1)
   cpsdrive_warnings(${name})
   cpsdrive_add_program_test(${name} LABEL rtl COMMAND $<TARGET_FILE:${name}>)
 endfunction()
@@ -102,9 +105,10 @@ endforeach()
 
 # ---------------------------------------------------------------- a short HIL run with the RTL on the board
 # cpsdrive hil in process and cpsdrive-ecu --rtl uart,qei over vcan0 in User-Mode Linux (docs/rtl.md).
-# Not beside other tests: the vcan run's deadlines are wall time.
+# It may run beside another test: at --time-scale 0.01 the deadline is 2 s of wall time for 20 ms of
+# board time, and the RTL board computes 20 ms in about 0.3 s alone, 0.6 s with half the CPU.
 if(NOT CPSDRIVE_SANITIZE)
   cpsdrive_add_uml_test(hil_rtl VCAN 1 TIMEOUT 300
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_rtl_in_uml.sh $<TARGET_FILE:cpsdrive> ${CMAKE_CURRENT_SOURCE_DIR}/check_hil_rtl.py)
-  set_tests_properties(uml/hil_rtl PROPERTIES LABELS "rtl;uml" RUN_SERIAL TRUE)
+  set_tests_properties(uml/hil_rtl PROPERTIES LABELS "rtl;uml")
 endif()

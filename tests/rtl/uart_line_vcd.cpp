@@ -64,8 +64,8 @@ int main(int argc, char** argv) {
   bus.advance_to(bus.now() + 20000);
   uart.stop_trace();
   if (uart.transmitted_bytes() != data) {
-    std::cerr << "uart_line_vcd: the line monitor saw " << uart.transmitted_bytes().size() << " bytes, not the "
-              << data.size() << " sent\n";
+    std::cerr << "uart_line_vcd: the line monitor saw " << uart.transmitted_bytes().size()
+              << " bytes, not the " << data.size() << " sent\n";
     return 1;
   }
   std::ofstream out(argv[2], std::ios::binary);

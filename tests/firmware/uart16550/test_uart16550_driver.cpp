@@ -64,7 +64,9 @@ struct board {
     REQUIRE(ok);
   }
   // The test's own look at a register, straight through the bus (with the register's side effects).
-  void set_reg(unsigned r, std::uint8_t v) { REQUIRE(bus.write(cfg.regs.base + (r << cfg.regs.shift), v, cfg.regs.io_bytes)); }
+  void set_reg(unsigned r, std::uint8_t v) {
+    REQUIRE(bus.write(cfg.regs.base + (r << cfg.regs.shift), v, cfg.regs.io_bytes));
+  }
   std::uint8_t reg(unsigned r) {
     std::uint32_t v = 0;
     REQUIRE(bus.read(cfg.regs.base + (r << cfg.regs.shift), cfg.regs.io_bytes, &v));

@@ -4,9 +4,9 @@
 //
 // Alongside runs a reference of the model's registers fed with the switches as the core sees them
 // (sync_ff: 2 edges, then per bit a change passed once it has held DEBOUNCE_CYCLES edges; after
-// reset each bit shown undebounced, and not reported, until its filter first agrees with its pin). Every edge the pins gpio_io_o,
-// gpio_io_t, leds and irq are compared with it, and every AXI read. The directed tests check
-// literal values (those of tests/firmware/gpio/test_gpio_model.cpp where they apply).
+// reset each bit shown undebounced, and not reported, until its filter first agrees with its pin). Every edge
+// the pins gpio_io_o, gpio_io_t, leds and irq are compared with it, and every AXI read. The directed tests
+// check literal values (those of tests/firmware/gpio/test_gpio_model.cpp where they apply).
 //
 // Build with the core's DEBOUNCE_CYCLES (default 100000) also given to the bench:
 //   -GDEBOUNCE_CYCLES=N -CFLAGS -DTB_DEBOUNCE=N
@@ -14,13 +14,13 @@
 // Exit status 0 when every check passed.
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cinttypes>
 #include <cstdarg>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <memory>
 #include <random>
@@ -65,17 +65,18 @@ void fail(const char* fmt, ...) {
   std::fputc('\n', stderr);
 }
 
-#define CHECK_EQ(got, want)                                                                          \
-  do {                                                                                               \
-    ++checks;                                                                                        \
-    const long long g_ = static_cast<long long>(got), w_ = static_cast<long long>(want);             \
-    if (g_ != w_) fail("%s:%d %s = %lld (0x%llx), expected %s = %lld (0x%llx)", __FILE__, __LINE__, \
-                       #got, g_, g_, #want, w_, w_);                                                 \
+#define CHECK_EQ(got, want)                                                                                  \
+  do {                                                                                                       \
+    ++checks;                                                                                                \
+    const long long g_ = static_cast<long long>(got), w_ = static_cast<long long>(want);                     \
+    if (g_ != w_)                                                                                            \
+      fail("%s:%d %s = %lld (0x%llx), expected %s = %lld (0x%llx)", __FILE__, __LINE__, #got, g_, g_, #want, \
+           w_, w_);                                                                                          \
   } while (0)
-#define CHECK_TRUE(c)                                                \
-  do {                                                               \
-    ++checks;                                                        \
-    if (!(c)) fail("%s:%d expected %s", __FILE__, __LINE__, #c);     \
+#define CHECK_TRUE(c)                                            \
+  do {                                                           \
+    ++checks;                                                    \
+    if (!(c)) fail("%s:%d expected %s", __FILE__, __LINE__, #c); \
   } while (0)
 
 // ---------------------------------------------------------------- the reference
@@ -91,14 +92,22 @@ struct gpio_ref {
   uint32_t pins2() const { return (booted & q) | (~booted & s2); }
   uint32_t read(uint32_t addr) const {
     switch (addr & ~3u) {
-      case DATA: return data1 & ~tri1 & MASK1;
-      case TRI: return tri1;
-      case DATA2: return ((pins2() & tri2) | (data2 & ~tri2)) & MASK2;
-      case TRI2: return tri2;
-      case GIER: return gier;
-      case IP_ISR: return isr;
-      case IP_IER: return ier;
-      default: return 0;
+      case DATA:
+        return data1 & ~tri1 & MASK1;
+      case TRI:
+        return tri1;
+      case DATA2:
+        return ((pins2() & tri2) | (data2 & ~tri2)) & MASK2;
+      case TRI2:
+        return tri2;
+      case GIER:
+        return gier;
+      case IP_ISR:
+        return isr;
+      case IP_IER:
+        return ier;
+      default:
+        return 0;
     }
   }
   void edge(uint32_t pin, bool wr, uint32_t addr, uint32_t v, uint32_t strb) {
@@ -125,14 +134,29 @@ struct gpio_ref {
     uint32_t toggle = 0;
     if (wr && strb == 0xF && (addr & 3) == 0) {
       switch (addr) {
-        case DATA: data1 = v & MASK1; break;
-        case TRI: tri1 = v & MASK1; break;
-        case DATA2: data2 = v & MASK2; break;
-        case TRI2: tri2 = v & MASK2; break;
-        case GIER: gier = v & 0x80000000u; break;
-        case IP_ISR: toggle = v & 3; break;
-        case IP_IER: ier = v & 3; break;
-        default: break;
+        case DATA:
+          data1 = v & MASK1;
+          break;
+        case TRI:
+          tri1 = v & MASK1;
+          break;
+        case DATA2:
+          data2 = v & MASK2;
+          break;
+        case TRI2:
+          tri2 = v & MASK2;
+          break;
+        case GIER:
+          gier = v & 0x80000000u;
+          break;
+        case IP_ISR:
+          toggle = v & 3;
+          break;
+        case IP_IER:
+          ier = v & 3;
+          break;
+        default:
+          break;
       }
     }
     // Design choice (documented): a change in the cycle of a toggling write still sets the bit.
@@ -153,7 +177,7 @@ struct bench {
   gpio_ref ref;
   bool op_wr = false;
   uint32_t op_addr = 0, op_data = 0, op_strb = 0;
-  uint32_t pins = 0;  // the switches
+  uint32_t pins = 0;   // the switches
   bool ref_on = true;  // off only to measure the core's own speed
 
   explicit bench(const char* vcd_file) {
@@ -178,7 +202,9 @@ struct bench {
     top->final();
   }
 
-  uint64_t n() const { return ref.n; }
+  uint64_t n() const {
+    return ref.n;
+  }
   void tick() {
     top->gpio2_io_i = static_cast<CData>(pins);
     top->clk = 0;
@@ -197,9 +223,12 @@ struct bench {
     if (vcd) vcd->dump(time);
     ++time;
     if (top->irq != ref.irq()) fail("edge %" PRIu64 ": irq %d, reference %d", ref.n, top->irq, ref.irq());
-    if (top->leds != ref.leds()) fail("edge %" PRIu64 ": leds %02x, reference %02x", ref.n, top->leds, ref.leds());
-    if (top->gpio_io_o != ref.data1) fail("edge %" PRIu64 ": gpio_io_o %02x, reference %02x", ref.n, top->gpio_io_o, ref.data1);
-    if (top->gpio_io_t != ref.tri1) fail("edge %" PRIu64 ": gpio_io_t %02x, reference %02x", ref.n, top->gpio_io_t, ref.tri1);
+    if (top->leds != ref.leds())
+      fail("edge %" PRIu64 ": leds %02x, reference %02x", ref.n, top->leds, ref.leds());
+    if (top->gpio_io_o != ref.data1)
+      fail("edge %" PRIu64 ": gpio_io_o %02x, reference %02x", ref.n, top->gpio_io_o, ref.data1);
+    if (top->gpio_io_t != ref.tri1)
+      fail("edge %" PRIu64 ": gpio_io_t %02x, reference %02x", ref.n, top->gpio_io_t, ref.tri1);
   }
   void run(uint64_t cycles) {
     for (uint64_t i = 0; i < cycles; ++i) tick();
@@ -298,7 +327,9 @@ struct bench {
     pins = bits;
     run(DEB + 4);
   }
-  void boot_wait() { run(DEB + 4); }  // the filters know the pins
+  void boot_wait() {
+    run(DEB + 4);
+  }  // the filters know the pins
 };
 
 // ---------------------------------------------------------------- directed tests
@@ -317,7 +348,8 @@ void test_reset_values(bench& b) {
   CHECK_EQ(b.top->gpio_io_t, 0xFF);
   CHECK_EQ(b.top->gpio_io_o, 0);
   CHECK_EQ(b.top->irq, 0);
-  for (uint32_t a : {0x010u, 0x0FCu, 0x118u, 0x124u, 0x12Cu, 0x200u, 0x1000u, 0xFFFCu}) CHECK_EQ(b.read(a), 0);
+  for (uint32_t a : {0x010u, 0x0FCu, 0x118u, 0x124u, 0x12Cu, 0x200u, 0x1000u, 0xFFFCu})
+    CHECK_EQ(b.read(a), 0);
   // Writes outside the registers, narrow or unaligned change nothing.
   for (uint32_t a : {0x010u, 0x124u, 0x200u, 0x1004u, 0x4004u, 0xFFFCu}) b.write(a, 0xFFFFFFFFu);
   b.write(TRI, 0, 0x1);
@@ -521,13 +553,29 @@ void test_random(bench& b, uint32_t seed) {
   for (int op = 0; op < ops; ++op) {
     switch (rnd(0, 9)) {
       case 0:
-      case 1: b.pins ^= 1u << rnd(0, 7); b.run(rnd(1, 2 * DEB)); break;   // a change or a bounce
-      case 2: b.pins = rnd(0, 255); b.run(rnd(DEB, 2 * DEB)); break;     // held
-      case 3: b.write(regs[rnd(0, 8)], rnd(0, 0xFFFFFFFFu)); break;
-      case 4: b.write(IP_ISR, rnd(0, 3)); break;
-      case 5: b.write(regs[rnd(0, 8)], rnd(0, 0xFFFFFFFFu), rnd(0, 14)); break;  // narrow: ignored
-      case 6: b.run(rnd(1, DEB / 4 + 1)); break;
-      default: (void)b.read(regs[rnd(0, 8)]); break;
+      case 1:
+        b.pins ^= 1u << rnd(0, 7);
+        b.run(rnd(1, 2 * DEB));
+        break;  // a change or a bounce
+      case 2:
+        b.pins = rnd(0, 255);
+        b.run(rnd(DEB, 2 * DEB));
+        break;  // held
+      case 3:
+        b.write(regs[rnd(0, 8)], rnd(0, 0xFFFFFFFFu));
+        break;
+      case 4:
+        b.write(IP_ISR, rnd(0, 3));
+        break;
+      case 5:
+        b.write(regs[rnd(0, 8)], rnd(0, 0xFFFFFFFFu), rnd(0, 14));
+        break;  // narrow: ignored
+      case 6:
+        b.run(rnd(1, DEB / 4 + 1));
+        break;
+      default:
+        (void)b.read(regs[rnd(0, 8)]);
+        break;
     }
   }
   for (uint32_t a : regs) (void)b.read(a);
@@ -549,7 +597,8 @@ void bench_speed(uint64_t cycles) {
   const auto t1 = std::chrono::steady_clock::now();
   const double s = std::chrono::duration<double>(t1 - t0).count();
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  std::printf("gpio_axil: %" PRIu64 " cycles in %.3f s = %.3g cycles/s, %.3g per CPU second (a switch toggling every "
+  std::printf("gpio_axil: %" PRIu64
+              " cycles in %.3f s = %.3g cycles/s, %.3g per CPU second (a switch toggling every "
               "262144 cycles)\n",
               cycles, s, static_cast<double>(cycles) / s, static_cast<double>(cycles) / cpu);
 }
@@ -562,10 +611,14 @@ int main(int argc, char** argv) {
   uint32_t seed = 1;
   uint64_t bench_cycles = 0;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--vcd") && i + 1 < argc) vcd_file = argv[++i];
-    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
-    else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) seed = static_cast<uint32_t>(std::strtoul(argv[++i], nullptr, 0));
-    else if (!std::strcmp(argv[i], "--bench") && i + 1 < argc) bench_cycles = std::strtoull(argv[++i], nullptr, 0);
+    if (!std::strcmp(argv[i], "--vcd") && i + 1 < argc)
+      vcd_file = argv[++i];
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc)
+      only = argv[++i];
+    else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc)
+      seed = static_cast<uint32_t>(std::strtoul(argv[++i], nullptr, 0));
+    else if (!std::strcmp(argv[i], "--bench") && i + 1 < argc)
+      bench_cycles = std::strtoull(argv[++i], nullptr, 0);
     else {
       std::fprintf(stderr, "usage: %s [--vcd FILE] [--only TEST] [--seed N] [--bench CYCLES]\n", argv[0]);
       return 2;
@@ -583,7 +636,8 @@ int main(int argc, char** argv) {
       {"tri2", [&] { test_tri2(b); }},
       {"debounce", [&] { test_debounce(b); }},
       {"boot", [&] { test_boot(b); }},
-      {"random", [&] {
+      {"random",
+       [&] {
          for (uint32_t s = seed; s < seed + 4; ++s) test_random(b, s);
        }},
   };

@@ -15,13 +15,13 @@
 // Exit status 0 when every check passed.
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cinttypes>
 #include <cstdarg>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -45,8 +45,8 @@ struct VerilatedVcdC {
 namespace {
 
 // ---------------------------------------------------------------- register map (qei_regs.h)
-constexpr uint32_t R_CTRL = 0x00, R_STATUS = 0x04, R_COUNT = 0x08, R_INDEX_COUNT = 0x0C,
-                   R_INDEX_LATCH = 0x10, R_PERIOD = 0x14, R_VELOCITY = 0x18;
+constexpr uint32_t R_CTRL = 0x00, R_STATUS = 0x04, R_COUNT = 0x08, R_INDEX_COUNT = 0x0C, R_INDEX_LATCH = 0x10,
+                   R_PERIOD = 0x14, R_VELOCITY = 0x18;
 constexpr uint32_t C_EN = 1u << 0, C_X4 = 0u << 1, C_X2 = 1u << 1, C_X1 = 2u << 1, C_MODE3 = 3u << 1,
                    C_RST = 1u << 3, C_IDXRST = 1u << 4, C_IE_IDX = 1u << 8, C_IE_CAP = 1u << 9,
                    C_IE_PHE = 1u << 10, C_SDIV_SHIFT = 12, C_WRITABLE = 0xF717;
@@ -69,17 +69,18 @@ void fail(const char* fmt, ...) {
   std::fputc('\n', stderr);
 }
 
-#define CHECK_EQ(got, want)                                                                          \
-  do {                                                                                               \
-    ++checks;                                                                                        \
-    const long long g_ = static_cast<long long>(got), w_ = static_cast<long long>(want);             \
-    if (g_ != w_) fail("%s:%d %s = %lld (0x%llx), expected %s = %lld (0x%llx)", __FILE__, __LINE__, \
-                       #got, g_, g_, #want, w_, w_);                                                 \
+#define CHECK_EQ(got, want)                                                                                  \
+  do {                                                                                                       \
+    ++checks;                                                                                                \
+    const long long g_ = static_cast<long long>(got), w_ = static_cast<long long>(want);                     \
+    if (g_ != w_)                                                                                            \
+      fail("%s:%d %s = %lld (0x%llx), expected %s = %lld (0x%llx)", __FILE__, __LINE__, #got, g_, g_, #want, \
+           w_, w_);                                                                                          \
   } while (0)
-#define CHECK_TRUE(c)                                                              \
-  do {                                                                             \
-    ++checks;                                                                      \
-    if (!(c)) fail("%s:%d expected %s", __FILE__, __LINE__, #c);                   \
+#define CHECK_TRUE(c)                                            \
+  do {                                                           \
+    ++checks;                                                    \
+    if (!(c)) fail("%s:%d expected %s", __FILE__, __LINE__, #c); \
   } while (0)
 
 int64_t floor_div(int64_t n, int64_t d) {
@@ -101,9 +102,12 @@ struct qei_ref {
   bool en() const { return ctrl & C_EN; }
   int64_t scaled(int64_t t) const {
     switch (ctrl & (3u << 1)) {
-      case C_X2: return floor_div(t + 1, 2);
-      case C_X1: return floor_div(t + 3, 4);
-      default: return t;
+      case C_X2:
+        return floor_div(t + 1, 2);
+      case C_X1:
+        return floor_div(t + 3, 4);
+      default:
+        return t;
     }
   }
   void add_counts(int64_t from, int64_t to) { count += static_cast<uint32_t>(scaled(to) - scaled(from)); }
@@ -145,14 +149,22 @@ struct qei_ref {
   uint32_t read(uint32_t addr) const {
     if (addr >= 0x20) return 0;
     switch (addr & ~3u) {
-      case R_CTRL: return ctrl;
-      case R_STATUS: return flags | (forward ? S_DIR : 0);
-      case R_COUNT: return count;
-      case R_INDEX_COUNT: return index_count;
-      case R_INDEX_LATCH: return index_latch;
-      case R_PERIOD: return period;
-      case R_VELOCITY: return velocity;
-      default: return 0;
+      case R_CTRL:
+        return ctrl;
+      case R_STATUS:
+        return flags | (forward ? S_DIR : 0);
+      case R_COUNT:
+        return count;
+      case R_INDEX_COUNT:
+        return index_count;
+      case R_INDEX_LATCH:
+        return index_latch;
+      case R_PERIOD:
+        return period;
+      case R_VELOCITY:
+        return velocity;
+      default:
+        return 0;
     }
   }
   void restart(uint64_t n) {
@@ -196,7 +208,9 @@ struct qei_ref {
           }
           break;
         }
-        case R_STATUS: w1c = data & S_FLAGS; break;
+        case R_STATUS:
+          w1c = data & S_FLAGS;
+          break;
         case R_COUNT:
           base += data - count;
           count = data;
@@ -205,7 +219,8 @@ struct qei_ref {
           period = data;
           restart(n);
           break;
-        default: break;
+        default:
+          break;
       }
     }
     // Design choice (documented): a flag raised at the edge of its clearing write stays set.
@@ -219,21 +234,21 @@ struct bench {
   std::unique_ptr<VerilatedContext> ctx;
   std::unique_ptr<Vqei_axil> top;
   std::unique_ptr<VerilatedVcdC> vcd;
-  uint64_t time = 0;   // VCD time (half cycles)
-  uint64_t n = 0;      // edges since the last reset was released
+  uint64_t time = 0;  // VCD time (half cycles)
+  uint64_t n = 0;     // edges since the last reset was released
   qei_ref ref;
   bool ref_on = true;  // off for tests whose pins the position reference cannot describe
 
   // The wheel.
-  int64_t pos = 0;            // tick position
-  int dir = 0;                // +1, -1, 0 (stopped)
+  int64_t pos = 0;  // tick position
+  int dir = 0;      // +1, -1, 0 (stopped)
   uint32_t cycles_per_tick = 4;
   uint32_t countdown = 0;
-  int64_t steps_left = 0;     // < 0: runs until stopped
-  bool glitch_ab = false;     // A and B inverted (a cable glitch)
-  int override_mask = 0;      // bits 0..2 (A, B, I): driven from override_val instead of the wheel
+  int64_t steps_left = 0;  // < 0: runs until stopped
+  bool glitch_ab = false;  // A and B inverted (a cable glitch)
+  int override_mask = 0;   // bits 0..2 (A, B, I): driven from override_val instead of the wheel
   int override_val = 0;
-  std::deque<int64_t> hist;   // positions applied at the last PIPE edges (front = oldest)
+  std::deque<int64_t> hist;  // positions applied at the last PIPE edges (front = oldest)
   int64_t glitch_pos = 0;
 
   // Bus access the DUT makes at the coming edge (set by the master before tick()).
@@ -277,9 +292,15 @@ struct bench {
     top->qei_b = (v >> 1) & 1;
     top->qei_i = (v >> 2) & 1;
   }
-  uint32_t cap_left() const { return top->rootp->qei_axil__DOT__core__DOT__cap_left; }
-  bool cap_running() const { return top->rootp->qei_axil__DOT__core__DOT__cap_running; }
-  uint32_t ctrl_pub() const { return top->rootp->qei_axil__DOT__core__DOT__ctrl; }
+  uint32_t cap_left() const {
+    return top->rootp->qei_axil__DOT__core__DOT__cap_left;
+  }
+  bool cap_running() const {
+    return top->rootp->qei_axil__DOT__core__DOT__cap_running;
+  }
+  uint32_t ctrl_pub() const {
+    return top->rootp->qei_axil__DOT__core__DOT__ctrl;
+  }
 
   void tick() {
     // The wheel moves between edges.
@@ -316,7 +337,8 @@ struct bench {
              ref.ctrl);
       }
       const bool running = ref.en() && ref.period != 0;
-      if (cap_running() != running) fail("edge %" PRIu64 ": cap_running %d, reference %d", n, cap_running(), running);
+      if (cap_running() != running)
+        fail("edge %" PRIu64 ": cap_running %d, reference %d", n, cap_running(), running);
       if (running && cap_left() != ref.next_capture - n)
         fail("edge %" PRIu64 ": cap_left %u, reference %" PRIu64, n, cap_left(), ref.next_capture - n);
       if (ctrl_pub() != ref.ctrl) fail("edge %" PRIu64 ": ctrl %x, reference %x", n, ctrl_pub(), ref.ctrl);
@@ -424,14 +446,25 @@ struct bench {
     CHECK_EQ(top->s_axil_rresp, 0);
     tick();  // R handshake
     top->s_axil_rready = 0;
-    if (ref_on && v != expect) fail("edge %" PRIu64 ": read 0x%02x = 0x%08x, reference 0x%08x", n, addr, v, expect);
+    if (ref_on && v != expect)
+      fail("edge %" PRIu64 ": read 0x%02x = 0x%08x, reference 0x%08x", n, addr, v, expect);
     return v;
   }
-  int32_t count() { return static_cast<int32_t>(read(R_COUNT)); }
-  int32_t revs() { return static_cast<int32_t>(read(R_INDEX_COUNT)); }
-  uint32_t status() { return read(R_STATUS); }
-  int32_t velocity() { return static_cast<int32_t>(read(R_VELOCITY)); }
-  uint32_t latch() { return read(R_INDEX_LATCH); }
+  int32_t count() {
+    return static_cast<int32_t>(read(R_COUNT));
+  }
+  int32_t revs() {
+    return static_cast<int32_t>(read(R_INDEX_COUNT));
+  }
+  uint32_t status() {
+    return read(R_STATUS);
+  }
+  int32_t velocity() {
+    return static_cast<int32_t>(read(R_VELOCITY));
+  }
+  uint32_t latch() {
+    return read(R_INDEX_LATCH);
+  }
 
   // Turn the wheel by `ticks` (signed) at `cpt` cycles per tick and wait for the decoder.
   void move(int64_t ticks, uint32_t cpt = 4) {
@@ -444,7 +477,9 @@ struct bench {
     dir = 0;
     run(cpt + PIPE + 2);
   }
-  void move_to(int64_t p, uint32_t cpt = 4) { move(p - pos, cpt); }
+  void move_to(int64_t p, uint32_t cpt = 4) {
+    move(p - pos, cpt);
+  }
   // Start a wheel turning in the background (stopped by stop()).
   void spin(int d, uint32_t cpt) {
     dir = d;
@@ -485,9 +520,9 @@ void test_reset_and_map(bench& b) {
   CHECK_EQ(b.revs(), 0);
   CHECK_EQ(b.velocity(), 0);
   CHECK_EQ(b.latch(), 0);
-  b.write(R_COUNT, 0x55, 0x1);       // narrow: ignored
+  b.write(R_COUNT, 0x55, 0x1);  // narrow: ignored
   b.write(R_COUNT, 0x5555, 0x3);
-  b.write(R_COUNT + 1, 0x55, 0xF);   // unaligned: ignored
+  b.write(R_COUNT + 1, 0x55, 0xF);  // unaligned: ignored
   CHECK_EQ(b.count(), 0);
   b.write(R_COUNT, 0x12345678u);
   CHECK_EQ(b.read(R_COUNT), 0x12345678u);
@@ -537,8 +572,10 @@ void test_index_irq_and_latency(bench& b) {
     const uint64_t e = b.n;
     int lat = -1;
     for (int i = 0; i < 20 && lat < 0; ++i) {
-      if (b.top->irq) lat = static_cast<int>(b.n - e);
-      else b.tick();
+      if (b.top->irq)
+        lat = static_cast<int>(b.n - e);
+      else
+        b.tick();
     }
     CHECK_EQ(lat, PIPE);  // 6 edges from the pin change to irq (the one seeing it + 5)
     CHECK_TRUE(b.status() & S_IDX);
@@ -611,7 +648,7 @@ void test_velocity(bench& b) {
   const uint64_t start = b.n;  // the write's edge was the last but one
   b.spin(+1, 50);
   while (!b.top->irq) b.tick();
-  CHECK_EQ(b.n - start + 1, 10000);  // exactly one period after the enabling write's edge
+  CHECK_EQ(b.n - start + 1, 10000);    // exactly one period after the enabling write's edge
   const int32_t first = b.velocity();  // the wheel started just after the write
   CHECK_TRUE(first == 199 || first == 200);
   b.write(R_STATUS, S_CAP);
@@ -867,8 +904,10 @@ void test_random(bench& b, uint32_t seed) {
       case 1: {  // the wheel: new speed and direction (legal for the sampling)
         const uint32_t min_cpt = std::max<uint32_t>(3, 1u << sdiv);
         const uint32_t cpt = rnd(min_cpt, min_cpt + 40);
-        if (rnd(0, 4) == 0) b.stop();
-        else b.spin(rnd(0, 1) ? 1 : -1, cpt);
+        if (rnd(0, 4) == 0)
+          b.stop();
+        else
+          b.spin(rnd(0, 1) ? 1 : -1, cpt);
         break;
       }
       case 2: {  // CTRL
@@ -881,12 +920,24 @@ void test_random(bench& b, uint32_t seed) {
         b.write(R_CTRL, v);
         break;
       }
-      case 3: b.write(R_COUNT, rnd(0, 3) ? rnd(0, 0xFFFFFFFFu) : rnd(0, 100)); break;
-      case 4: b.write(R_PERIOD, rnd(0, 4) ? rnd(1, 3000) : 0); break;
-      case 5: b.write(R_STATUS, rnd(0, 0xFFFFFFFFu)); break;
-      case 6: b.write(rnd(0, 7) * 4, rnd(0, 0xFFFFFFFFu), rnd(0, 14)); break;  // narrow: ignored
-      case 7: b.write(rnd(0, 7) * 4 + rnd(1, 3), rnd(0, 0xFFFFFFFFu)); break;  // unaligned: ignored
-      case 8: b.run(rnd(1, 3000)); break;
+      case 3:
+        b.write(R_COUNT, rnd(0, 3) ? rnd(0, 0xFFFFFFFFu) : rnd(0, 100));
+        break;
+      case 4:
+        b.write(R_PERIOD, rnd(0, 4) ? rnd(1, 3000) : 0);
+        break;
+      case 5:
+        b.write(R_STATUS, rnd(0, 0xFFFFFFFFu));
+        break;
+      case 6:
+        b.write(rnd(0, 7) * 4, rnd(0, 0xFFFFFFFFu), rnd(0, 14));
+        break;  // narrow: ignored
+      case 7:
+        b.write(rnd(0, 7) * 4 + rnd(1, 3), rnd(0, 0xFFFFFFFFu));
+        break;  // unaligned: ignored
+      case 8:
+        b.run(rnd(1, 3000));
+        break;
       case 9: {  // a glitch of A and B, the wheel halted, off the index line
         if (b.dir != 0) break;
         const int64_t m = ((b.pos % rev) + rev) % rev;
@@ -896,8 +947,12 @@ void test_random(bench& b, uint32_t seed) {
         b.run(PIPE + 2);
         break;
       }
-      case 10: (void)b.read(rnd(0, 0x3F) & ~3u); break;
-      default: b.all_regs(); break;
+      case 10:
+        (void)b.read(rnd(0, 0x3F) & ~3u);
+        break;
+      default:
+        b.all_regs();
+        break;
     }
   }
   b.stop();
@@ -919,7 +974,8 @@ void bench_speed(uint64_t cycles) {
   const auto t1 = std::chrono::steady_clock::now();
   const double s = std::chrono::duration<double>(t1 - t0).count();
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  std::printf("qei_axil: %" PRIu64 " cycles in %.3f s = %.3g cycles/s, %.3g per CPU second (wheel at 1 tick / 40 "
+  std::printf("qei_axil: %" PRIu64
+              " cycles in %.3f s = %.3g cycles/s, %.3g per CPU second (wheel at 1 tick / 40 "
               "cycles, COUNT %d)\n",
               cycles, s, static_cast<double>(cycles) / s, static_cast<double>(cycles) / cpu, b.count());
 }
@@ -932,10 +988,14 @@ int main(int argc, char** argv) {
   uint32_t seed = 1;
   uint64_t bench_cycles = 0;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--vcd") && i + 1 < argc) vcd_file = argv[++i];
-    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
-    else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) seed = static_cast<uint32_t>(std::strtoul(argv[++i], nullptr, 0));
-    else if (!std::strcmp(argv[i], "--bench") && i + 1 < argc) bench_cycles = std::strtoull(argv[++i], nullptr, 0);
+    if (!std::strcmp(argv[i], "--vcd") && i + 1 < argc)
+      vcd_file = argv[++i];
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc)
+      only = argv[++i];
+    else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc)
+      seed = static_cast<uint32_t>(std::strtoul(argv[++i], nullptr, 0));
+    else if (!std::strcmp(argv[i], "--bench") && i + 1 < argc)
+      bench_cycles = std::strtoull(argv[++i], nullptr, 0);
     else {
       std::fprintf(stderr, "usage: %s [--vcd FILE] [--only TEST] [--seed N] [--bench CYCLES]\n", argv[0]);
       return 2;
@@ -959,7 +1019,8 @@ int main(int argc, char** argv) {
       {"wrap", [&] { test_wrap(b); }},
       {"decoder_off", [&] { test_decoder_off(b); }},
       {"ctrl_rst", [&] { test_ctrl_rst(b); }},
-      {"random", [&] {
+      {"random",
+       [&] {
          for (uint32_t s = seed; s < seed + 8; ++s) test_random(b, s);
        }},
   };

@@ -185,7 +185,8 @@ void test_transmit_8n1() {
   }
 }
 
-void transmit_format(std::uint8_t line, unsigned div, const std::vector<std::uint8_t>& data, const char* name) {
+void transmit_format(std::uint8_t line, unsigned div, const std::vector<std::uint8_t>& data,
+                     const char* name) {
   current_test = name;
   bench& b = *S;
   b.reset();
@@ -1084,9 +1085,11 @@ void bench_speed(std::uint64_t cycles, unsigned div) {
   const double s = std::chrono::duration<double>(t1 - t0).count();
   const std::uint64_t n = b.cyc - start_cyc;
   const std::size_t chars = b.mon.chars.size();
-  std::printf("speed (bench harness: line decoder, AXI master): %llu cycles in %.3f s = %.2f Mcycles/s "
-              "(divisor %u, 8N1, %zu characters sent%s)\n",
-              static_cast<unsigned long long>(n), s, static_cast<double>(n) / s / 1e6, div, chars, b.vcd ? ", VCD on" : "");
+  std::printf(
+      "speed (bench harness: line decoder, AXI master): %llu cycles in %.3f s = %.2f Mcycles/s "
+      "(divisor %u, 8N1, %zu characters sent%s)\n",
+      static_cast<unsigned long long>(n), s, static_cast<double>(n) / s / 1e6, div, chars,
+      b.vcd ? ", VCD on" : "");
   // Every character went out back to back.
   bool gaps = false;
   for (std::size_t i = 1; i < chars; ++i)

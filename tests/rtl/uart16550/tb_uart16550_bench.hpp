@@ -68,21 +68,21 @@ inline void report(const char* file, int line, const std::string& what) {
                static_cast<unsigned long long>(now_cycle), what.c_str());
 }
 
-#define CHECK(cond)                                           \
-  do {                                                        \
+#define CHECK(cond)                                              \
+  do {                                                           \
     if (!(cond)) report(__FILE__, __LINE__, "CHECK(" #cond ")"); \
   } while (0)
 
-#define CHECK_EQ(a, b)                                                                            \
-  do {                                                                                            \
-    const unsigned long long va_ = static_cast<unsigned long long>(a);                             \
-    const unsigned long long vb_ = static_cast<unsigned long long>(b);                             \
-    if (va_ != vb_) {                                                                             \
-      char buf_[256];                                                                             \
-      std::snprintf(buf_, sizeof buf_, "%s == %s: got 0x%llx (%llu), expected 0x%llx (%llu)", #a, #b, \
-                    va_, va_, vb_, vb_);                                                          \
-      report(__FILE__, __LINE__, buf_);                                                           \
-    }                                                                                             \
+#define CHECK_EQ(a, b)                                                                                     \
+  do {                                                                                                     \
+    const unsigned long long va_ = static_cast<unsigned long long>(a);                                     \
+    const unsigned long long vb_ = static_cast<unsigned long long>(b);                                     \
+    if (va_ != vb_) {                                                                                      \
+      char buf_[256];                                                                                      \
+      std::snprintf(buf_, sizeof buf_, "%s == %s: got 0x%llx (%llu), expected 0x%llx (%llu)", #a, #b, va_, \
+                    va_, vb_, vb_);                                                                        \
+      report(__FILE__, __LINE__, buf_);                                                                    \
+    }                                                                                                      \
   } while (0)
 
 // ---------------------------------------------------------------- line format
@@ -100,7 +100,9 @@ struct fmt {
     return f;
   }
   // The model's char_cycles() / divisor: start + data + parity + 1, 1.5 (5-bit) or 2 stop bits.
-  unsigned sixteenths() const { return 16u * (1u + wlen + (pen ? 1u : 0u)) + (!stb ? 16u : (wlen == 5 ? 24u : 32u)); }
+  unsigned sixteenths() const {
+    return 16u * (1u + wlen + (pen ? 1u : 0u)) + (!stb ? 16u : (wlen == 5 ? 24u : 32u));
+  }
   // The parity bit the format sends for `data`.
   int parity(std::uint8_t data) const {
     if (stick) return eps ? 0 : 1;
@@ -141,8 +143,8 @@ enum class fault { none, parity, framing, brk };
 // ---------------------------------------------------------------- the bench's serial receiver
 struct line_char {
   std::uint8_t data;
-  std::uint64_t start;     // first cycle of the start bit (as sout shows it)
-  std::uint64_t end;       // first cycle after the last stop bit
+  std::uint64_t start;  // first cycle of the start bit (as sout shows it)
+  std::uint64_t end;    // first cycle after the last stop bit
   bool parity_ok, stop_ok, shape_ok;
 };
 
@@ -247,10 +249,18 @@ struct bench {
 #endif
   }
 
-  Vuart16550_axil___024root& root() { return *top->rootp; }
-  unsigned rx_level() { return root().uart16550_axil__DOT__core__DOT__rx_level; }
-  unsigned tx_level() { return root().uart16550_axil__DOT__core__DOT__tx_level; }
-  bool tsr_busy() { return root().uart16550_axil__DOT__core__DOT__tsr_busy; }
+  Vuart16550_axil___024root& root() {
+    return *top->rootp;
+  }
+  unsigned rx_level() {
+    return root().uart16550_axil__DOT__core__DOT__rx_level;
+  }
+  unsigned tx_level() {
+    return root().uart16550_axil__DOT__core__DOT__tx_level;
+  }
+  bool tsr_busy() {
+    return root().uart16550_axil__DOT__core__DOT__tsr_busy;
+  }
 
   void step() {
     top->sin = static_cast<std::uint8_t>(drv.level());
@@ -374,15 +384,20 @@ struct bench {
   }
 
   // ------------------------------------------------------------ the registers at the stride
-  static std::uint32_t addr_of(unsigned reg) { return reg_base + (reg << reg_shift); }
-  static unsigned lane_of(std::uint32_t addr) { return reg_shift >= 2 ? 0u : (addr & 3u); }
+  static std::uint32_t addr_of(unsigned reg) {
+    return reg_base + (reg << reg_shift);
+  }
+  static unsigned lane_of(std::uint32_t addr) {
+    return reg_shift >= 2 ? 0u : (addr & 3u);
+  }
   std::uint8_t rd(unsigned reg) {
     const std::uint32_t a = addr_of(reg);
     const std::uint32_t v = axi_read(a);
     const unsigned sh = 8 * lane_of(a);
     if ((v & ~(0xFFu << sh)) != 0) {
       char buf[128];
-      std::snprintf(buf, sizeof buf, "register %u read 0x%08x: data outside byte lane %u", reg, v, lane_of(a));
+      std::snprintf(buf, sizeof buf, "register %u read 0x%08x: data outside byte lane %u", reg, v,
+                    lane_of(a));
       report(__FILE__, __LINE__, buf);
     }
     return static_cast<std::uint8_t>(v >> sh);
@@ -403,7 +418,9 @@ struct bench {
     lcr = line;
     mon.reset(fmt::of_lcr(line), div);
   }
-  std::uint64_t char_cycles() const { return std::uint64_t{fmt::of_lcr(lcr).sixteenths()} * divisor; }
+  std::uint64_t char_cycles() const {
+    return std::uint64_t{fmt::of_lcr(lcr).sixteenths()} * divisor;
+  }
 
   // ------------------------------------------------------------ the host's side of sin
   struct sent {

@@ -108,7 +108,8 @@ struct lockstep {
       const line_char& c = b.mon.chars[line_seen];
       if (c.data != ml[line_seen].data) mismatch("line character", c.data, ml[line_seen].data);
       // sout is two cycles behind the model's instant start (shift register load, output register).
-      if (c.end != ml[line_seen].stop_end + 2) mismatch("line character stop end - 2", c.end - 2, ml[line_seen].stop_end);
+      if (c.end != ml[line_seen].stop_end + 2)
+        mismatch("line character stop end - 2", c.end - 2, ml[line_seen].stop_end);
       if (!c.shape_ok || !c.stop_ok || !c.parity_ok) mismatch("line character shape/stop/parity", 0, 1);
       ++cov.line_chars;
     }
@@ -158,9 +159,12 @@ struct lockstep {
       std::uint8_t d = static_cast<std::uint8_t>(rng.next());
       fault flt = fault::none;
       const unsigned k = rng.below(100);
-      if (k < 8 && f.pen) flt = fault::parity;
-      else if (k < 14) flt = fault::framing;
-      else if (k < 18) flt = fault::brk;
+      if (k < 8 && f.pen)
+        flt = fault::parity;
+      else if (k < 14)
+        flt = fault::framing;
+      else if (k < 18)
+        flt = fault::brk;
       const std::uint8_t mask = static_cast<std::uint8_t>((1u << f.wlen) - 1);
       // A framing error with every bit low would look like a break on the wire.
       if (flt == fault::framing && (d & mask) == 0 && (!f.pen || f.parity(d) == 0)) d |= 1;
@@ -173,7 +177,11 @@ struct lockstep {
       host_end = st.end;
       ++cov.host_chars;
       char buf[32];
-      std::snprintf(buf, sizeof buf, " %02x%s", d, flt == fault::none ? "" : flt == fault::parity ? "/PE" : flt == fault::framing ? "/FE" : "/BI");
+      std::snprintf(buf, sizeof buf, " %02x%s", d,
+                    flt == fault::none      ? ""
+                    : flt == fault::parity  ? "/PE"
+                    : flt == fault::framing ? "/FE"
+                                            : "/BI");
       s += buf;
     }
     last_op = b.cyc;
@@ -310,16 +318,17 @@ int main(int argc, char** argv) {
     ls.run(ops);
     if (failures) std::fprintf(stderr, "  (run %u, seed %llu)\n", r, static_cast<unsigned long long>(seed));
   }
-  std::printf("coverage: %llu reads, %llu writes, %llu host characters, %llu line characters, %llu LSR "
-              "error reads, %llu bit-7 reads, %llu loopback MCR writes, %llu writes with a full RX FIFO\n",
-              (unsigned long long)cov.reads, (unsigned long long)cov.writes, (unsigned long long)cov.host_chars,
-              (unsigned long long)cov.line_chars, (unsigned long long)cov.lsr_err,
-              (unsigned long long)cov.bit7, (unsigned long long)cov.loop_runs, (unsigned long long)cov.fifo_full);
+  std::printf(
+      "coverage: %llu reads, %llu writes, %llu host characters, %llu line characters, %llu LSR "
+      "error reads, %llu bit-7 reads, %llu loopback MCR writes, %llu writes with a full RX FIFO\n",
+      (unsigned long long)cov.reads, (unsigned long long)cov.writes, (unsigned long long)cov.host_chars,
+      (unsigned long long)cov.line_chars, (unsigned long long)cov.lsr_err, (unsigned long long)cov.bit7,
+      (unsigned long long)cov.loop_runs, (unsigned long long)cov.fifo_full);
   std::printf("IIR reads by id:");
   for (unsigned i = 0; i < 16; ++i)
     if (cov.iir[i]) std::printf(" %x:%llu", i, (unsigned long long)cov.iir[i]);
   std::printf("\n");
-  std::printf("tb_uart16550_diff: REG_SHIFT %u, %u runs of %u operations, %llu cycles, %d failure(s)\n", reg_shift,
-              done, ops, static_cast<unsigned long long>(b.cyc), failures);
+  std::printf("tb_uart16550_diff: REG_SHIFT %u, %u runs of %u operations, %llu cycles, %d failure(s)\n",
+              reg_shift, done, ops, static_cast<unsigned long long>(b.cyc), failures);
   return failures == 0 ? 0 : 1;
 }

@@ -30,24 +30,18 @@ gpio_rtl::gpio_rtl() : sig_(std::make_unique<signals>()), blk_("gpio_rtl", bind_
 
 gpio_rtl::~gpio_rtl() = default;
 
-void gpio_rtl::bring_to_bus_time() {
-  blk_.run_until(now_);
-}
-
 std::uint32_t gpio_rtl::read(std::uint32_t offset, unsigned bytes) {
-  bring_to_bus_time();
-  return blk_.read_bytes(offset, bytes);
+  return blk_.read_at(now_, offset, bytes);
 }
 
 void gpio_rtl::write(std::uint32_t offset, std::uint32_t value, unsigned bytes) {
-  bring_to_bus_time();
-  blk_.write_bytes(offset, value, bytes);
+  blk_.write_at(now_, offset, value, bytes);
 }
 
 void gpio_rtl::advance_to(cycles now) {
   if (now < now_) return;
   now_ = now;
-  bring_to_bus_time();
+  blk_.run_until(now_);
 }
 
 cycles gpio_rtl::next_event() const {
@@ -56,7 +50,7 @@ cycles gpio_rtl::next_event() const {
 }
 
 void gpio_rtl::reset() {
-  bring_to_bus_time();
+  blk_.run_until(now_);
   blk_.pulse_reset();
   // The debouncer restarts from its reset value: the pins as they are pass through it again.
   settled_ = blk_.rtl_now() + input_latency;
@@ -67,7 +61,7 @@ std::uint32_t gpio_rtl::leds() const noexcept {
 }
 
 void gpio_rtl::set_inputs(std::uint32_t bits) {
-  bring_to_bus_time();
+  blk_.run_until(now_);
   inputs_ = bits & 0xFFu;
   settled_ = blk_.rtl_now() + input_latency;
 }

@@ -62,24 +62,18 @@ cycles qei_rtl::sample_period() const noexcept {
   return cycles{1} << ((*sig_->ctrl & fw::qei_ctrl_sdiv_mask) >> fw::qei_ctrl_sdiv_shift);
 }
 
-void qei_rtl::bring_to_bus_time() {
-  blk_.run_until(now_);
-}
-
 std::uint32_t qei_rtl::read(std::uint32_t offset, unsigned bytes) {
-  bring_to_bus_time();
-  return blk_.read_bytes(offset, bytes);
+  return blk_.read_at(now_, offset, bytes);
 }
 
 void qei_rtl::write(std::uint32_t offset, std::uint32_t value, unsigned bytes) {
-  bring_to_bus_time();
-  blk_.write_bytes(offset, value, bytes);
+  blk_.write_at(now_, offset, value, bytes);
 }
 
 void qei_rtl::advance_to(cycles now) {
   if (now < now_) return;
   now_ = now;
-  bring_to_bus_time();
+  blk_.run_until(now_);
 }
 
 cycles qei_rtl::next_index_time(cycles from) const {
@@ -107,7 +101,7 @@ cycles qei_rtl::next_event() const {
 }
 
 void qei_rtl::reset() {
-  bring_to_bus_time();
+  blk_.run_until(now_);
   blk_.pulse_reset();
 }
 
@@ -149,14 +143,14 @@ std::int64_t qei_rtl::position() const {
 }
 
 void qei_rtl::set_velocity(double ticks_per_second) {
-  bring_to_bus_time();
+  blk_.run_until(now_);
   wheel_since_ = wheel_time();
   wheel_.set_velocity(wheel_since_, ticks_per_second);
   tick_valid_until_ = 0;  // recompute
 }
 
 void qei_rtl::move_to(std::int64_t position_ticks) {
-  bring_to_bus_time();
+  blk_.run_until(now_);
   const std::int64_t from = position();
   const cycles dwell = pipeline() + 1;
   forced_ = true;
@@ -173,7 +167,7 @@ void qei_rtl::move_to(std::int64_t position_ticks) {
 }
 
 void qei_rtl::inject_glitch() {
-  bring_to_bus_time();
+  blk_.run_until(now_);
   // Held for the filter and a sample, then released: both edges pass the filter.
   glitch_until_ = blk_.rtl_now() + 1 + filter_cycles + sample_period() + 1;
   blk_.run_until(glitch_until_ + pipeline());

@@ -52,7 +52,8 @@ bound_model bind_uart(const char* name, uart16550_rtl::signals& s) {
 bound_model bind_variant(std::uint8_t shift, const std::string& name, uart16550_rtl::signals& s) {
   if (shift == 2) return bind_uart<Vuart16550_axil_s2>(name.c_str(), s);
   if (shift == 0) return bind_uart<Vuart16550_axil_s0>(name.c_str(), s);
-  throw std::invalid_argument(name + ": the RTL UART is verilated for register strides 1 and 4 only (shift 0, 2)");
+  throw std::invalid_argument(name +
+                              ": the RTL UART is verilated for register strides 1 and 4 only (shift 0, 2)");
 }
 
 // The AXI UART 16550's registers start at 0x1000 of its window; the byte-wide variant's at 0.
@@ -97,37 +98,32 @@ bool uart16550_rtl::shift_register_busy() const noexcept {
   return *sig_->tsr_busy != 0;
 }
 
-void uart16550_rtl::bring_to_bus_time() {
-  blk_.run_until(now_);
-}
-
 std::uint32_t uart16550_rtl::read(std::uint32_t offset, unsigned bytes) {
-  bring_to_bus_time();
-  return blk_.read_bytes(axi_address(offset), bytes);
+  return blk_.read_at(now_, axi_address(offset), bytes);
 }
 
 void uart16550_rtl::write(std::uint32_t offset, std::uint32_t value, unsigned bytes) {
-  bring_to_bus_time();
-  blk_.write_bytes(axi_address(offset), value, bytes);
+  blk_.write_at(now_, axi_address(offset), value, bytes);
 }
 
 void uart16550_rtl::advance_to(cycles now) {
   if (now < now_) return;
   now_ = now;
-  bring_to_bus_time();
+  blk_.run_until(now_);
 }
 
 cycles uart16550_rtl::next_event() const {
   const cycles from = std::max(now_, blk_.rtl_now());
   if (from < modem_settled_) return modem_settled_;
   if (divisor() == 0) return never;  // no line rate: nothing moves by itself
-  const bool busy = !rx_wave_.empty() || mon_.in_char || *sig_->tsr_busy || *sig_->tx_level || *sig_->rx_level;
+  const bool busy =
+      !rx_wave_.empty() || mon_.in_char || *sig_->tsr_busy || *sig_->tx_level || *sig_->rx_level;
   if (!busy) return never;
   return from + std::max<cycles>(16, bit_cycles() / 2);
 }
 
 void uart16550_rtl::reset() {
-  bring_to_bus_time();
+  blk_.run_until(now_);
   blk_.pulse_reset();
 }
 
@@ -189,7 +185,8 @@ void uart16550_rtl::schedule_rx(cycles stop_end, std::uint8_t data, uart_rx_flag
   const std::uint8_t lcr = *sig_->lcr;
   const cycles bit = bit_cycles();
   const cycles c = char_cycles();
-  if (c == 0) throw std::logic_error(name_ + ": a character to receive with the divisor latch at 0 (no line rate)");
+  if (c == 0)
+    throw std::logic_error(name_ + ": a character to receive with the divisor latch at 0 (no line rate)");
   if (stop_end < c || stop_end - c < blk_.rtl_now()) {
     throw std::invalid_argument(name_ + ": a received character cannot start in the past");
   }
@@ -261,7 +258,8 @@ cycles uart16550_rtl::host_send_break() {
 
 void uart16550_rtl::set_modem_inputs(bool cts, bool dsr, bool ri, bool dcd) {
   // The pins are active low.
-  modem_pins_n_ = static_cast<std::uint8_t>((cts ? 0u : 1u) | (dsr ? 0u : 2u) | (ri ? 0u : 4u) | (dcd ? 0u : 8u));
+  modem_pins_n_ =
+      static_cast<std::uint8_t>((cts ? 0u : 1u) | (dsr ? 0u : 2u) | (ri ? 0u : 4u) | (dcd ? 0u : 8u));
   modem_settled_ = blk_.rtl_now() + 4;  // two synchronizer stages, the MSR update, the interrupt
 }
 

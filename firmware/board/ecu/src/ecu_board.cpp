@@ -8,7 +8,8 @@ namespace fb = fw::board;
 namespace {
 
 template <class Device, class Model, class... Args>
-std::unique_ptr<Device> make_device(const std::function<std::unique_ptr<Device>()>& factory, Args... model_args) {
+std::unique_ptr<Device> make_device(const std::function<std::unique_ptr<Device>()>& factory,
+                                    Args... model_args) {
   if (factory) return factory();
   return std::make_unique<Model>(model_args...);
 }

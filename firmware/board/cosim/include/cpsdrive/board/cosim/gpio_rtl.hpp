@@ -40,14 +40,12 @@ class gpio_rtl final : public gpio_device, private pin_owner {
   void stop_trace() { blk_.stop_trace(); }
   cycles rtl_now() const noexcept { return blk_.rtl_now(); }
 
- // The Verilated model's pins and watched signals (defined in the .cpp, with the Verilated class).
+  // The Verilated model's pins and watched signals (defined in the .cpp, with the Verilated class).
   struct signals;
 
  private:
-
   void drive_pins(cycles edge) override;
   void observe_pins(cycles edge) override;
-  void bring_to_bus_time();
 
   std::unique_ptr<signals> sig_;
   verilated_block blk_;

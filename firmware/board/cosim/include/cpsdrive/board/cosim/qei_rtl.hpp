@@ -62,14 +62,12 @@ class qei_rtl final : public encoder_device, private pin_owner {
   void stop_trace() { blk_.stop_trace(); }
   cycles rtl_now() const noexcept { return blk_.rtl_now(); }
 
- // The Verilated model's pins and watched signals (defined in the .cpp, with the Verilated class).
+  // The Verilated model's pins and watched signals (defined in the .cpp, with the Verilated class).
   struct signals;
 
  private:
-
   void drive_pins(cycles edge) override;
   void observe_pins(cycles edge) override;
-  void bring_to_bus_time();
   cycles sample_period() const noexcept;
   cycles pipeline() const noexcept { return input_latency + sample_period(); }
   cycles next_index_time(cycles from) const;

@@ -31,7 +31,8 @@ class uart16550_rtl final : public uart_device, private pin_owner {
  public:
   // reg_shift 2 (the board's AXI UART 16550, registers from window offset 0x1000) or 0 (a byte-wide
   // 16550, QEMU virt's layout); each is its own verilation. Throws std::invalid_argument otherwise.
-  explicit uart16550_rtl(std::uint8_t reg_shift = fw::board::uart_reg_shift, std::string name = "uart16550_rtl");
+  explicit uart16550_rtl(std::uint8_t reg_shift = fw::board::uart_reg_shift,
+                         std::string name = "uart16550_rtl");
   ~uart16550_rtl() override;
 
   const char* name() const override { return name_.c_str(); }
@@ -76,7 +77,7 @@ class uart16550_rtl final : public uart_device, private pin_owner {
   void stop_trace() { blk_.stop_trace(); }
   cycles rtl_now() const noexcept { return blk_.rtl_now(); }
 
- // The Verilated model's pins and watched signals (defined in the .cpp, with the Verilated class).
+  // The Verilated model's pins and watched signals (defined in the .cpp, with the Verilated class).
   struct signals;
 
  private:
@@ -94,7 +95,6 @@ class uart16550_rtl final : public uart_device, private pin_owner {
 
   void drive_pins(cycles edge) override;
   void observe_pins(cycles edge) override;
-  void bring_to_bus_time();
   std::uint32_t axi_address(std::uint32_t offset) const noexcept { return reg_offset_ + offset; }
 
   std::string name_;
@@ -104,10 +104,10 @@ class uart16550_rtl final : public uart_device, private pin_owner {
   verilated_block blk_;
   irq_line irq_;
 
-  std::deque<segment> rx_wave_;     // the host's characters on sin, in time order
+  std::deque<segment> rx_wave_;      // the host's characters on sin, in time order
   std::deque<cycles> rx_stop_ends_;  // ... and when each one's stop bit ends
   cycles host_free_ = 0;
-  cycles modem_settled_ = 0;  // modem pins changed: through the synchronizer by then
+  cycles modem_settled_ = 0;          // modem pins changed: through the synchronizer by then
   std::uint8_t modem_pins_n_ = 0x0F;  // cts_n, dsr_n, ri_n, dcd_n (bits 0..3), all deasserted
 
   monitor_state mon_;

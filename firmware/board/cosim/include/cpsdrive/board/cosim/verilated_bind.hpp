@@ -4,6 +4,8 @@
 #pragma once
 
 #include <verilated.h>
+#include <stdexcept>
+#include <string>
 #include <verilated_vcd_c.h>
 
 #include "cpsdrive/board/cosim/verilated_block.hpp"
@@ -31,10 +33,14 @@ bound_model bind_model(const char* name, F&& bind_more) {
   V* t = h->top.get();
   bound_model m;
   m.eval = [t] { t->eval(); };
-  m.trace = [h](const std::string& path) {
-    h->vcd = std::make_unique<VerilatedVcdC>();
-    h->top->trace(h->vcd.get(), 99);
-    h->vcd->open(path.c_str());
+  m.trace = [h, label = std::string(name)](const std::string& path) {
+    if constexpr (requires(V& v, VerilatedVcdC* f) { v.trace(f, 99); }) {
+      h->vcd = std::make_unique<VerilatedVcdC>();
+      h->top->trace(h->vcd.get(), 99);
+      h->vcd->open(path.c_str());
+    } else {
+      throw std::logic_error(label + ": this model was verilated without --trace");
+    }
   };
   m.dump = [h](std::uint64_t ns) {
     if (h->vcd) h->vcd->dump(ns);
@@ -43,10 +49,24 @@ bound_model bind_model(const char* name, F&& bind_more) {
     if (h->vcd) h->vcd->close();
     h->vcd.reset();
   };
-  m.ports = {&t->clk,           &t->rst_n,          &t->s_axil_awaddr, &t->s_axil_awvalid, &t->s_axil_awready,
-             &t->s_axil_wdata,  &t->s_axil_wstrb,   &t->s_axil_wvalid, &t->s_axil_wready,  &t->s_axil_bvalid,
-             &t->s_axil_bready, &t->s_axil_araddr,  &t->s_axil_arvalid, &t->s_axil_arready, &t->s_axil_rdata,
-             &t->s_axil_rvalid, &t->s_axil_rready,  &t->irq};
+  m.ports = {&t->clk,
+             &t->rst_n,
+             &t->s_axil_awaddr,
+             &t->s_axil_awvalid,
+             &t->s_axil_awready,
+             &t->s_axil_wdata,
+             &t->s_axil_wstrb,
+             &t->s_axil_wvalid,
+             &t->s_axil_wready,
+             &t->s_axil_bvalid,
+             &t->s_axil_bready,
+             &t->s_axil_araddr,
+             &t->s_axil_arvalid,
+             &t->s_axil_arready,
+             &t->s_axil_rdata,
+             &t->s_axil_rvalid,
+             &t->s_axil_rready,
+             &t->irq};
   bind_more(*t);  // the wrapper's own pins and watched signals
   m.keep = std::move(h);
   return m;

@@ -50,11 +50,11 @@ class pin_owner {
 
 // A Verilated model with its context, type-erased: how to evaluate it, trace it, and free it.
 struct bound_model {
-  std::shared_ptr<void> keep;                      // owns the context and the model
-  std::function<void()> eval;                      // model->eval()
+  std::shared_ptr<void> keep;                     // owns the context and the model
+  std::function<void()> eval;                     // model->eval()
   std::function<void(const std::string&)> trace;  // opens a VCD of every signal (needs --trace)
-  std::function<void(std::uint64_t)> dump;         // writes the trace at a time in ns (if open)
-  std::function<void()> close;                     // flushes and closes the trace
+  std::function<void(std::uint64_t)> dump;        // writes the trace at a time in ns (if open)
+  std::function<void()> close;                    // flushes and closes the trace
   axil_ports ports{};
 };
 
@@ -83,6 +83,15 @@ class verilated_block {
   // word (from their lanes, right-aligned), a write puts value on them under their strobes.
   std::uint32_t read_bytes(std::uint32_t addr, unsigned bytes);
   void write_bytes(std::uint32_t addr, std::uint32_t value, unsigned bytes);
+  // The same at the bus's time `now` (the block is first clocked up to it): a wrapper's read/write.
+  std::uint32_t read_at(cycles now, std::uint32_t addr, unsigned bytes) {
+    run_until(now);
+    return read_bytes(addr, bytes);
+  }
+  void write_at(cycles now, std::uint32_t addr, std::uint32_t value, unsigned bytes) {
+    run_until(now);
+    write_bytes(addr, value, bytes);
+  }
 
   // ARESETn low for four cycles, then high (board reset).
   void pulse_reset();
