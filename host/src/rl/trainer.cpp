@@ -350,7 +350,10 @@ std::string dqn_trainer::restore_checkpoint(std::string_view bytes) {
   p.q_mean = r.get<float>("mean Q");
   r.expect(p.pretrain_steps <= l.c.pretrain_steps && p.env_steps <= l.c.total_timesteps + l.n_envs,
            "step counts beyond this configuration's");
-  const bool stopped_by_eval = r.get<std::uint8_t>("stop flag") != 0;
+  // 0 or 1, as saved: any other byte would be read as "stopped" and saved back as 1 (a fuzz finding).
+  const auto stop_flag = r.get<std::uint8_t>("stop flag");
+  r.expect(stop_flag <= 1, "a stop flag of " + std::to_string(stop_flag) + " (saved as 0 or 1)");
+  const bool stopped_by_eval = stop_flag != 0;
   const auto explore = r.get<std::uint64_t>("exploration stream");
   const auto envs = r.get<std::uint64_t>("env count");
   r.expect(envs == l.n_envs,
