@@ -18,18 +18,12 @@ struct qei_rtl::signals {
 
 namespace {
 
-std::int64_t floor_div(std::int64_t n, std::int64_t d) {
-  std::int64_t q = n / d;
-  if ((n % d != 0) && ((n < 0) != (d < 0))) --q;
-  return q;
-}
-
 // A/B of tick p: 00, 10, 11, 01 for p mod 4 = 0..3 (bit 0 = A, bit 1 = B).
 constexpr std::uint8_t quadrature[4] = {0b00, 0b01, 0b11, 0b10};
 
 std::uint8_t pins_of(std::int64_t tick, std::int64_t ticks_per_rev) {
-  const std::int64_t phase = tick - floor_div(tick, 4) * 4;
-  const bool index = tick - floor_div(tick, ticks_per_rev) * ticks_per_rev == 0;
+  const std::int64_t phase = floor_mod(tick, 4);
+  const bool index = floor_mod(tick, ticks_per_rev) == 0;
   return static_cast<std::uint8_t>(quadrature[phase] | (index ? 4u : 0u));
 }
 

@@ -9,20 +9,6 @@
 #include "cpsdrive/fw/board_map.h"
 
 namespace cpsdrive::board {
-namespace {
-
-std::int64_t floor_div(std::int64_t n, std::int64_t d) {
-  std::int64_t q = n / d;
-  if ((n % d != 0) && ((n < 0) != (d < 0))) --q;
-  return q;
-}
-
-std::int64_t floor_mod(std::int64_t n, std::int64_t d) {
-  return n - floor_div(n, d) * d;
-}
-
-}  // namespace
-
 qei_model::qei_model(std::uint32_t lines_per_rev) : lines_(lines_per_rev) {
   if (lines_per_rev == 0 || lines_per_rev > (1u << 28)) {
     throw std::invalid_argument("qei_model: lines per revolution must be 1 .. 2^28");

@@ -10,6 +10,17 @@
 
 namespace cpsdrive::board {
 
+// Floor division and the matching remainder (0 <= r < d for d > 0): which revolution, and where in
+// the quadrature cycle, a tick of either sign is. Shared by the encoder model and its RTL wrapper.
+constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) noexcept {
+  std::int64_t q = n / d;
+  if ((n % d != 0) && ((n < 0) != (d < 0))) --q;
+  return q;
+}
+constexpr std::int64_t floor_mod(std::int64_t n, std::int64_t d) noexcept {
+  return n - floor_div(n, d) * d;
+}
+
 class wheel_motion {
  public:
   // The tick the wheel is at, at time t (t at or after the last change).
